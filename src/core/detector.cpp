@@ -116,12 +116,16 @@ Status run_rows(Workspace& ws, const KernelEntry& kernel, const ImageView& image
   const std::ptrdiff_t map_stride = (static_cast<std::ptrdiff_t>(w) + 63) & ~std::ptrdiff_t{63};
   constexpr int kMapRows = kStripRows + 3;
   const bool sad = options.score == Score::sad;
+  // 64 zero bytes before and after the strength rows: NMS reads one pixel left of x = 0 and
+  // up to 8 past the last word of the row below.
+  constexpr std::ptrdiff_t kPad = 64;
   const std::size_t cells = static_cast<std::size_t>(kMapRows) * static_cast<std::size_t>(map_stride);
-  if (!ws.reserve(cells, sad ? cells : 0)) return Status::out_of_memory;
-  std::memset(ws.strength.get(), 0, cells);
+  if (!ws.reserve(cells + 2 * kPad, sad ? cells : 0)) return Status::out_of_memory;
+  std::memset(ws.strength.get(), 0, cells + 2 * kPad);
+  std::uint8_t* const map = ws.strength.get() + kPad;
   if (sad) std::memset(ws.sad.get(), 0, cells * sizeof(std::uint16_t));
   int strip = cls_begin;  // first row of the strip in the buffer
-  auto map_row = [&](int y) { return ws.strength.get() + (y - strip + 2) * map_stride; };
+  auto map_row = [&](int y) { return map + (y - strip + 2) * map_stride; };
   auto sad_row = [&](int y) { return ws.sad.get() + (y - strip + 2) * map_stride; };
 
   const int offset = inclusive ? 0 : 1;
@@ -143,7 +147,7 @@ Status run_rows(Workspace& ws, const KernelEntry& kernel, const ImageView& image
   for (int s = cls_begin; s < cls_end; s += kStripRows) {
     const int e = std::min(s + kStripRows, cls_end);
     if (s != cls_begin) {  // carry rows s - 2 and s - 1 to the top of the buffer
-      std::memcpy(ws.strength.get(), map_row(s - 2), 2 * map_stride);
+      std::memcpy(map, map_row(s - 2), 2 * map_stride);
       if (sad) std::memcpy(ws.sad.get(), sad_row(s - 2), 2 * map_stride * sizeof(std::uint16_t));
     }
     strip = s;

@@ -31,38 +31,57 @@ inline std::uint64_t load_word(const std::uint8_t* p) {
   return w;
 }
 
-// The default rule (threshold score, strict NMS) on 16 pixels [x, x + 16) at once, in a form
-// the compiler turns into byte-wise SIMD on any target: keep iff the score is greater than
-// the largest neighbour's score. Reads x - 1 .. x + 16 of the three rows. Appends the
-// survivors to xs/scores and returns the new count.
-inline int strict_threshold_16(const std::uint8_t* up, const std::uint8_t* cur,
-                               const std::uint8_t* down, int x, int off, std::int32_t* xs,
-                               std::int32_t* scores, int n) {
-  alignas(16) std::uint8_t keep[16];
-  const std::uint8_t o = static_cast<std::uint8_t>(off);
+// The default rule (threshold score, strict NMS) on 16 pixels [x, x + 16) at once: keep iff
+// the score is greater than the largest neighbour's score. Scores are strength - offset
+// (saturating at 0), which is monotone, so the largest neighbour score comes from the
+// largest neighbour strength. Reads x - 1 .. x + 16 of the three rows; returns a bit per
+// pixel (bit i for x + i).
+#if defined(__SSE2__)
+inline unsigned strict_threshold_keep_16(const std::uint8_t* up, const std::uint8_t* cur,
+                                         const std::uint8_t* down, int x, __m128i offset) {
+  auto at = [x](const std::uint8_t* row, int dx) {
+    return _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + x + dx));
+  };
+  const __m128i above = _mm_max_epu8(_mm_max_epu8(at(up, -1), at(up, 0)), at(up, 1));
+  const __m128i below = _mm_max_epu8(_mm_max_epu8(at(down, -1), at(down, 0)), at(down, 1));
+  const __m128i beside = _mm_max_epu8(at(cur, -1), at(cur, 1));
+  const __m128i largest = _mm_max_epu8(_mm_max_epu8(above, below), beside);
+  const __m128i score = _mm_subs_epu8(at(cur, 0), offset);
+  const __m128i rival = _mm_subs_epu8(largest, offset);
+  // score > rival iff score - rival (saturating) is non-zero
+  const __m128i not_greater = _mm_cmpeq_epi8(_mm_subs_epu8(score, rival), _mm_setzero_si128());
+  return ~static_cast<unsigned>(_mm_movemask_epi8(not_greater)) & 0xffffu;
+}
+#else
+inline unsigned strict_threshold_keep_16(const std::uint8_t* up, const std::uint8_t* cur,
+                                         const std::uint8_t* down, int x, int offset) {
+  unsigned keep = 0;
   for (int i = 0; i < 16; ++i) {
     const int c = x + i;
-    std::uint8_t m = up[c - 1] > up[c] ? up[c - 1] : up[c];
+    int m = up[c - 1] > up[c] ? up[c - 1] : up[c];
     m = m > up[c + 1] ? m : up[c + 1];
     m = m > cur[c - 1] ? m : cur[c - 1];
     m = m > cur[c + 1] ? m : cur[c + 1];
     m = m > down[c - 1] ? m : down[c - 1];
     m = m > down[c] ? m : down[c];
     m = m > down[c + 1] ? m : down[c + 1];
-    const std::uint8_t sm = m > o ? static_cast<std::uint8_t>(m - o) : 0;
-    const std::uint8_t sc = cur[c] > o ? static_cast<std::uint8_t>(cur[c] - o) : 0;
-    keep[i] = sc > sm ? 0xff : 0;
+    const int sm = m > offset ? m - offset : 0;
+    const int sc = cur[c] > offset ? cur[c] - offset : 0;
+    keep |= static_cast<unsigned>(sc > sm) << i;
   }
-  for (int half = 0; half < 16; half += 8) {
-    std::uint64_t word = load_word(keep + half);
-    while (word != 0) {
-      const int byte = __builtin_ctzll(word) >> 3;
-      word &= ~(std::uint64_t{0xff} << (byte * 8));
-      const int c = x + half + byte;
-      xs[n] = c;
-      scores[n] = cur[c] - off;
-      ++n;
-    }
+  return keep;
+}
+#endif
+
+// Appends the pixels of `keep` (bit i for x + i) with their threshold scores.
+inline int append_kept(unsigned keep, const std::uint8_t* cur, int x, int offset,
+                       std::int32_t* xs, std::int32_t* scores, int n) {
+  while (keep != 0) {
+    const int c = x + __builtin_ctz(keep);
+    keep &= keep - 1;
+    xs[n] = c;
+    scores[n] = cur[c] - offset;
+    ++n;
   }
   return n;
 }
@@ -85,13 +104,45 @@ inline bool stretch_is_zero(const std::uint8_t* p) {
 
 }  // namespace
 
+namespace {
+
+// The default rule, threshold score with strict NMS: whole zero stretches of 64 bytes cost
+// one test (most of the map is zero), the others go 16 pixels at a time without a branch
+// per pixel.
+int suppress_strict_threshold(const SuppressRows& rows, int offset, int x_begin, int x_end,
+                              std::int32_t* xs, std::int32_t* scores) noexcept {
+  const std::uint8_t* up = rows.strength[0];
+  const std::uint8_t* cur = rows.strength[1];
+  const std::uint8_t* down = rows.strength[2];
+#if defined(__SSE2__)
+  const __m128i offset_v = _mm_set1_epi8(static_cast<char>(offset));
+#else
+  const int offset_v = offset;
+#endif
+  int n = 0, x = x_begin;
+  for (; x + 64 <= x_end; x += 64) {
+    if (stretch_is_zero(cur + x)) continue;
+    for (int h = 0; h < 64; h += 16)
+      n = append_kept(strict_threshold_keep_16(up, cur, down, x + h, offset_v), cur, x + h,
+                      offset, xs, scores, n);
+  }
+  for (; x < x_end; x += 16) {  // x_end - x is a multiple of 8; the map is zero past x_end
+    const unsigned keep = strict_threshold_keep_16(up, cur, down, x, offset_v);
+    n = append_kept(x + 16 <= x_end ? keep : keep & 0xffu, cur, x, offset, xs, scores, n);
+  }
+  return n;
+}
+
+}  // namespace
+
 int suppress_span(const SuppressRows& rows, const SuppressRule& rule, int x_begin, int x_end,
                   std::int32_t* xs, std::int32_t* scores) noexcept {
+  if (rule.score == Score::threshold && rule.nms == Nms::strict)
+    return suppress_strict_threshold(rows, rule.offset, x_begin, x_end, xs, scores);
   const std::uint8_t* up = rows.strength[0];
   const std::uint8_t* cur = rows.strength[1];
   const std::uint8_t* down = rows.strength[2];
   int n = 0;
-  const bool fast_rule = rule.score == Score::threshold && rule.nms == Nms::strict;
   // Whole 64-byte stretches are tested with one OR of eight words (fully unrolled: most of
   // the map is zero), then the words of a non-zero stretch one by one.
   std::uint64_t words[8];
@@ -106,12 +157,6 @@ int suppress_span(const SuppressRows& rows, const SuppressRule& rule, int x_begi
       count = 1;
     }
     int i = 0;
-    if (count == 8 && fast_rule && x >= 8 && x + 64 < x_end) {  // reads x - 1 .. x + 64
-      for (int h = 0; h < 64; h += 16)
-        if ((words[h / 8] | words[h / 8 + 1]) != 0)
-          n = strict_threshold_16(up, cur, down, x + h, rule.offset, xs, scores, n);
-      i = count;  // done
-    }
     for (; i < count; ++i) {
       std::uint64_t word = words[i];
       const int base = x + 8 * i;

@@ -115,25 +115,21 @@ __attribute__((always_inline)) inline void load_ring_all(const RowWindow<N>& w, 
   ((ring[k] = load_ring<N, k>(w, x)), ...);
 }
 
-// Strength of the W pixels of the centre row starting at x, written to out.
-//
-// Saturating subtraction is monotone, so the threshold can be applied after the arc
-// reductions instead of to each ring pixel: the best bright arc's min exceeds p + t by
-// subs(best, sat_add(p, t)), which is max(0, M_bright - t) (exact, SPEC section 3), and
-// likewise for dark with sat_sub(p, t). The same holds for the pre-test on the cardinal
-// pixels 0, N/4, N/2, 3N/4: "one of each opposite pair brighter" is
-// min(max(x0, x2), max(x1, x3)) > p + t; for 12_16, "three of four" is the second smallest
-// of the four > p + t.
+// Stage 1, the cardinal pre-test of the W pixels starting at x: a necessary condition on
+// ring pixels 0, N/4, N/2, 3N/4. Saturating subtraction is monotone, so thresholds can be
+// applied after min/max reductions instead of to each ring pixel: "one of each opposite pair
+// brighter" is min(max(x0, x2), max(x1, x3)) > p + t; for 12_16, "three of four" is the
+// second smallest of the four > p + t. True when any lane may be a corner of either polarity.
 template <int N, int n>
-__attribute__((always_inline)) inline void classify_block(const RowWindow<N>& w, int x,
-                                                          typename O::V tv, std::uint8_t* out) {
+__attribute__((always_inline)) inline bool cardinal_test(const RowWindow<N>& w, int x,
+                                                         typename O::V tv) {
   using V = typename O::V;
   constexpr int q = N / 4;
   constexpr int R = Circle<N>::kRadius;
   const V p = O::load(w.row[R] + x);
   const V a = load_ring<N, 0>(w, x), b = load_ring<N, q>(w, x);
   const V c = load_ring<N, 2 * q>(w, x), d = load_ring<N, 3 * q>(w, x);
-  V bright_key, dark_key;  // the cardinal test passes for a lane iff key > hi (key < lo)
+  V bright_key, dark_key;  // the test passes for a lane iff key > p + t (key < p - t)
   if (n >= 3 * q) {
     bright_key = O::max(O::min(O::min(a, c), O::max(b, d)), O::min(O::min(b, d), O::max(a, c)));
     dark_key = O::min(O::max(O::max(a, c), O::min(b, d)), O::max(O::max(b, d), O::min(a, c)));
@@ -141,21 +137,104 @@ __attribute__((always_inline)) inline void classify_block(const RowWindow<N>& w,
     bright_key = O::min(O::max(a, c), O::max(b, d));
     dark_key = O::max(O::min(a, c), O::min(b, d));
   }
-  const V hi = O::adds(p, tv);
-  const V lo = O::subs(p, tv);
-  const V maybe_bright = O::subs(bright_key, hi);
-  const V maybe_dark = O::subs(lo, dark_key);
-  if (!O::any(O::max(maybe_bright, maybe_dark))) {  // the common case: one test, one branch
-    O::store(out, O::zero());
-    return;
-  }
+  return O::any(O::max(O::subs(bright_key, O::adds(p, tv)), O::subs(O::subs(p, tv), dark_key)));
+}
+
+// Stage 2, on the blocks stage 1 let through: a stronger necessary condition per polarity
+// from all N ring pixels, at a third of the cost of the exact test. Any N/2 contiguous ring
+// pixels hold exactly one of each opposite pair (k, k + N/2), and an arc of n > N/2 also holds
+// both ends of the pair (s, s + N/2) it starts at, for n >= N/2 + 1. So a bright corner needs
+// min over k of max(x_k, x_k+N/2) > p + t (each pair has a bright pixel) and max over k of
+// min(x_k, x_k+N/2) > p + t (some pair is all bright); dark is the dual. The two reductions
+// serve both polarities: bright needs min(minP, maxQ) > p + t, dark max(minP, maxQ) < p - t.
+template <int N, int n>
+__attribute__((always_inline)) inline void opposite_pairs_test(const RowWindow<N>& w, int x,
+                                                               typename O::V tv, bool& bright,
+                                                               bool& dark) {
+  using V = typename O::V;
+  constexpr int H = N / 2;
+  constexpr int R = Circle<N>::kRadius;
+  const V p = O::load(w.row[R] + x);
   V ring[N];
   load_ring_all<N>(w, x, ring, std::make_integer_sequence<int, N>());
-  V m = O::zero();
-  if (O::any(maybe_bright)) m = O::subs(best_arc<N, n, true>(ring), hi);
-  if (O::any(maybe_dark)) m = O::max(m, O::subs(lo, best_arc<N, n, false>(ring)));
-  // m = max(0, M - t): corners are the non-zero lanes, whose strength is m + t.
-  O::store(out, O::keep_nonzero(m, O::adds(m, tv)));
+  V min_p = O::max(ring[0], ring[H]), max_q = O::min(ring[0], ring[H]);
+  for (int k = 1; k < H; ++k) {
+    min_p = O::min(min_p, O::max(ring[k], ring[k + H]));
+    max_q = O::max(max_q, O::min(ring[k], ring[k + H]));
+  }
+  bright = O::any(O::subs(O::min(min_p, max_q), O::adds(p, tv)));
+  dark = O::any(O::subs(O::subs(p, tv), O::max(min_p, max_q)));
+}
+
+// Stage 3, the exact strength of one polarity for the W pixels starting at x: max(0, M - t)
+// is subs(best bright arc, p + t) (or subs(p - t, best dark arc)), non-zero exactly for the
+// corners of that polarity (SPEC section 3), whose strength is then m + t. Bright stores it;
+// dark, run after bright on the same row, keeps the larger of the two.
+template <int N, int n, bool bright>
+__attribute__((always_inline)) inline void polarity_block(const RowWindow<N>& w, int x,
+                                                          typename O::V tv, std::uint8_t* out) {
+  using V = typename O::V;
+  constexpr int R = Circle<N>::kRadius;
+  const V p = O::load(w.row[R] + x);
+  V ring[N];
+  load_ring_all<N>(w, x, ring, std::make_integer_sequence<int, N>());
+  const V best = best_arc<N, n, bright>(ring);
+  const V m = bright ? O::subs(best, O::adds(p, tv)) : O::subs(O::subs(p, tv), best);
+  const V strength = O::keep_nonzero(m, O::adds(m, tv));
+  O::store(out, bright ? strength : O::max(strength, O::load(out)));
+}
+
+// One row, in passes over chunks of blocks, so that no branch depends on the pixels: each
+// stage appends the blocks it lets through to the next stage's list (the index is written
+// always, the count advanced by the result). On photographs 20 to 80% of blocks pass stage 1,
+// in no pattern a branch predictor could follow, and a mispredicted branch per block cost
+// as much as the test itself. The row is zeroed first; blocks no stage-3 list holds stay 0.
+//
+// Blocks are at x_begin, x_begin + W, ..., and the last one is shifted back to end exactly at
+// x_end (it recomputes a few pixels, and never reads outside the view). Overlapping blocks
+// write identical values, so the order of their stores does not matter: after the bright
+// list every pixel holds its bright strength (0 where no lane of its block passed), after the
+// dark list the larger of the two.
+enum { kChunkBlocks = 128 };
+
+template <int N, int n>
+__attribute__((always_inline)) inline void classify_row(const RowWindow<N>& w, int x_begin,
+                                                        int x_end, typename O::V tv,
+                                                        std::uint8_t* out) {
+  constexpr int W = O::kLanes;
+  const int last = x_end - W;  // x_end - x_begin >= W
+  for (int x = x_begin; x < last; x += W) O::store(out + x, O::zero());
+  O::store(out + last, O::zero());
+  int candidate_at[kChunkBlocks + 1], bright_at[kChunkBlocks + 1], dark_at[kChunkBlocks + 1];
+  for (int chunk = x_begin;; chunk += kChunkBlocks * W) {
+    // Stage 1 over the chunk's whole blocks, then the shifted last block in the final chunk.
+    const bool final_chunk = last - chunk <= kChunkBlocks * W;
+    const int chunk_end = final_chunk ? last : chunk + kChunkBlocks * W;
+    int candidates = 0;
+    for (int x = chunk; x < chunk_end; x += W) {
+      const bool pass = cardinal_test<N, n>(w, x, tv);
+      candidate_at[candidates] = x;
+      candidates += pass;
+    }
+    if (final_chunk) {
+      const bool pass = cardinal_test<N, n>(w, last, tv);
+      candidate_at[candidates] = last;
+      candidates += pass;
+    }
+    int brights = 0, darks = 0;
+    for (int i = 0; i < candidates; ++i) {
+      const int at = candidate_at[i];
+      bool bright, dark;
+      opposite_pairs_test<N, n>(w, at, tv, bright, dark);
+      bright_at[brights] = at;
+      dark_at[darks] = at;
+      brights += bright;
+      darks += dark;
+    }
+    for (int i = 0; i < brights; ++i) polarity_block<N, n, true>(w, bright_at[i], tv, out + bright_at[i]);
+    for (int i = 0; i < darks; ++i) polarity_block<N, n, false>(w, dark_at[i], tv, out + dark_at[i]);
+    if (final_chunk) break;
+  }
 }
 
 // One pixel, for rows narrower than a block: the same definition in plain ints.
@@ -204,9 +283,7 @@ void classify_rows(const detail::BandJob& job) {
       for (int x = x_begin; x < x_end; ++x) out[x] = classify_pixel<N, n>(w, x, t);
       continue;
     }
-    int x = x_begin;
-    for (; x + W <= x_end; x += W) classify_block<N, n>(w, x, tv, out + x);
-    if (x < x_end) classify_block<N, n>(w, x_end - W, tv, out + (x_end - W));
+    classify_row<N, n>(w, x_begin, x_end, tv, out);
   }
 }
 
