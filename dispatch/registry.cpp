@@ -195,6 +195,15 @@ const KernelEntry* find_kernel(const char* name) noexcept {
   return nullptr;
 }
 
+SuppressStrictFn strict_suppressor() noexcept {
+#ifdef FASTCORNER_WITH_AVX2
+  static const SuppressStrictFn chosen = has_avx2() ? &avx2::suppress_strict_threshold : nullptr;
+  return chosen;
+#else
+  return nullptr;
+#endif
+}
+
 const AutoChoice& auto_choice() noexcept {
   static const AutoChoice choice = choose();  // C++11 magic static: once, thread-safe
   return choice;

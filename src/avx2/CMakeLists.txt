@@ -9,7 +9,7 @@ if(FASTCORNER_X86)
       int main() { if (_mm256_testz_si256(_mm256_min_epu8(_mm256_set1_epi8(3), _mm256_set1_epi8(4)),
                                           _mm256_adds_epu8(_mm256_set1_epi8(3), _mm256_set1_epi8(4)))) {} }")
     if(FASTCORNER_AVX2_COMPILES)
-      fastcorner_add_kernel(NAME avx2 FLAGS -mavx2 SOURCES classify_avx2.cpp)
+      fastcorner_add_kernel(NAME avx2 FLAGS -mavx2 SOURCES classify_avx2.cpp suppress_avx2.cpp)
     else()
       message(WARNING "fastcorner: the compiler cannot build AVX2 code; the avx2 kernel is left out")
     endif()

@@ -117,7 +117,7 @@ Status run_rows(Workspace& ws, const KernelEntry& kernel, const ImageView& image
   constexpr int kMapRows = kStripRows + 3;
   const bool sad = options.score == Score::sad;
   // 64 zero bytes before and after the strength rows: NMS reads one pixel left of x = 0 and
-  // up to 8 past the last word of the row below.
+  // up to 32 past the last word of the row below.
   constexpr std::ptrdiff_t kPad = 64;
   const std::size_t cells = static_cast<std::size_t>(kMapRows) * static_cast<std::size_t>(map_stride);
   if (!ws.reserve(cells + 2 * kPad, sad ? cells : 0)) return Status::out_of_memory;

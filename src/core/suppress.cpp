@@ -7,6 +7,8 @@
 // mispredicts on real images; this does not.
 #include "suppress.hpp"
 
+#include "../../dispatch/kernels.hpp"
+
 #include <cstring>
 #if defined(__SSE2__)
 #include <emmintrin.h>  // baseline on x86-64: the zero test of a 64-byte stretch
@@ -137,8 +139,13 @@ int suppress_strict_threshold(const SuppressRows& rows, int offset, int x_begin,
 
 int suppress_span(const SuppressRows& rows, const SuppressRule& rule, int x_begin, int x_end,
                   std::int32_t* xs, std::int32_t* scores) noexcept {
-  if (rule.score == Score::threshold && rule.nms == Nms::strict)
+  if (rule.score == Score::threshold && rule.nms == Nms::strict) {
+    static const SuppressStrictFn isa = strict_suppressor();  // once, thread-safe
+    if (isa != nullptr)
+      return isa(rows.strength[0], rows.strength[1], rows.strength[2], rule.offset, x_begin,
+                 x_end, xs, scores);
     return suppress_strict_threshold(rows, rule.offset, x_begin, x_end, xs, scores);
+  }
   const std::uint8_t* up = rows.strength[0];
   const std::uint8_t* cur = rows.strength[1];
   const std::uint8_t* down = rows.strength[2];
