@@ -106,16 +106,12 @@ inline bool stretch_is_zero(const std::uint8_t* p) {
 
 }  // namespace
 
-namespace {
-
 // The default rule, threshold score with strict NMS: whole zero stretches of 64 bytes cost
 // one test (most of the map is zero), the others go 16 pixels at a time without a branch
 // per pixel.
-int suppress_strict_threshold(const SuppressRows& rows, int offset, int x_begin, int x_end,
-                              std::int32_t* xs, std::int32_t* scores) noexcept {
-  const std::uint8_t* up = rows.strength[0];
-  const std::uint8_t* cur = rows.strength[1];
-  const std::uint8_t* down = rows.strength[2];
+int suppress_strict_threshold_baseline(const std::uint8_t* up, const std::uint8_t* cur,
+                                       const std::uint8_t* down, int offset, int x_begin,
+                                       int x_end, std::int32_t* xs, std::int32_t* scores) noexcept {
 #if defined(__SSE2__)
   const __m128i offset_v = _mm_set1_epi8(static_cast<char>(offset));
 #else
@@ -135,8 +131,6 @@ int suppress_strict_threshold(const SuppressRows& rows, int offset, int x_begin,
   return n;
 }
 
-}  // namespace
-
 int suppress_span(const SuppressRows& rows, const SuppressRule& rule, int x_begin, int x_end,
                   std::int32_t* xs, std::int32_t* scores) noexcept {
   if (rule.score == Score::threshold && rule.nms == Nms::strict) {
@@ -144,7 +138,9 @@ int suppress_span(const SuppressRows& rows, const SuppressRule& rule, int x_begi
     if (isa != nullptr)
       return isa(rows.strength[0], rows.strength[1], rows.strength[2], rule.offset, x_begin,
                  x_end, xs, scores);
-    return suppress_strict_threshold(rows, rule.offset, x_begin, x_end, xs, scores);
+    return suppress_strict_threshold_baseline(rows.strength[0], rows.strength[1],
+                                              rows.strength[2], rule.offset, x_begin, x_end,
+                                              xs, scores);
   }
   const std::uint8_t* up = rows.strength[0];
   const std::uint8_t* cur = rows.strength[1];

@@ -34,6 +34,13 @@ enum { kSuppressSpan = 1024 };  // most pixels one call looks at
 int suppress_span(const SuppressRows& rows, const SuppressRule& rule, int x_begin, int x_end,
                   std::int32_t* xs, std::int32_t* scores) noexcept;
 
+// The default rule (threshold score, strict NMS) in baseline code, 16 pixels per step with
+// SSE2 (portable C++ elsewhere): what suppress_span uses when no ISA version is chosen
+// (dispatch/kernels.hpp). Same contract as suppress_span; offset is rule.offset.
+int suppress_strict_threshold_baseline(const std::uint8_t* up, const std::uint8_t* cur,
+                                       const std::uint8_t* down, int offset, int x_begin,
+                                       int x_end, std::int32_t* xs, std::int32_t* scores) noexcept;
+
 }  // namespace detail
 }  // namespace fastcorner
 
