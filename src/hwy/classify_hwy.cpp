@@ -10,8 +10,9 @@
 // (src/x86/segment_test_blocks.inl, src/xsimd/classify_xsimd.hpp), so they compare like for
 // like: arc reductions on the raw ring bytes with the threshold applied after them
 // (saturating subtraction is monotone), runs of even length at even ring indices extended
-// by their neighbours, one cardinal pre-test per block, ring pixels addressed from seven row
-// pointers with compile-time dx. Rows narrower than a block go pixel by pixel; the last
+// by their neighbours, three stages over branch-free lists of blocks (cardinal pre-test,
+// opposite pairs per polarity, exact strength per polarity), ring pixels addressed from seven
+// row pointers with compile-time dx. Rows narrower than a block go pixel by pixel; the last
 // block of a row is shifted back to end at width - radius, so every read stays inside the
 // view.
 #include <hwy/highway.h>
@@ -113,16 +114,25 @@ HWY_INLINE V best_arc(const V* x) {
   return best;
 }
 
-// Strength of the Lanes(D) pixels of the centre row starting at x, written to out.
+// Loads ring pixels 0 .. N-1 of the Lanes(D) centres starting at x (k folds to a constant).
+template <int N>
+HWY_INLINE void load_ring(const RowWindow<N>& w, int x, V* ring) {
+  const D du8;
+#pragma GCC unroll 16
+  for (int k = 0; k < N; ++k) ring[k] = hn::LoadU(du8, w.ring(k, x));
+}
+
+// Stage 1, the cardinal pre-test of the block at x: a necessary condition on ring pixels 0,
+// N/4, N/2, 3N/4, thresholded after the min/max reductions (saturation is monotone). True
+// when any lane may be a corner of either polarity.
 template <int N, int n>
-HWY_INLINE void classify_block(const RowWindow<N>& w, int x, V t, std::uint8_t* out) {
+HWY_INLINE bool cardinal_test(const RowWindow<N>& w, int x, V t) {
   constexpr int q = N / 4;
   const D du8;
-  const V zero = hn::Zero(du8);
   const V p = hn::LoadU(du8, w.row[Circle<N>::kRadius] + x);
   const V a = hn::LoadU(du8, w.ring(0, x)), b = hn::LoadU(du8, w.ring(q, x));
   const V c = hn::LoadU(du8, w.ring(2 * q, x)), d = hn::LoadU(du8, w.ring(3 * q, x));
-  // The cardinal test passes for a lane iff bright_key > p + t (dark_key < p - t).
+  // A lane passes iff bright_key > p + t (dark_key < p - t).
   V bright_key, dark_key;
   if (n >= 3 * q) {  // three of the four: both of one opposite pair, one of the other
     bright_key = hn::Max(hn::Min(hn::Min(a, c), hn::Max(b, d)), hn::Min(hn::Min(b, d), hn::Max(a, c)));
@@ -131,22 +141,93 @@ HWY_INLINE void classify_block(const RowWindow<N>& w, int x, V t, std::uint8_t* 
     bright_key = hn::Min(hn::Max(a, c), hn::Max(b, d));
     dark_key = hn::Max(hn::Min(a, c), hn::Min(b, d));
   }
-  const V hi = hn::SaturatedAdd(p, t);
-  const V lo = hn::SaturatedSub(p, t);
-  const V maybe_bright = hn::SaturatedSub(bright_key, hi);
-  const V maybe_dark = hn::SaturatedSub(lo, dark_key);
-  if (!any_nonzero(hn::Max(maybe_bright, maybe_dark))) {  // the common case
-    hn::StoreU(zero, du8, out);
-    return;
-  }
+  return any_nonzero(hn::Max(hn::SaturatedSub(bright_key, hn::SaturatedAdd(p, t)),
+                             hn::SaturatedSub(hn::SaturatedSub(p, t), dark_key)));
+}
+
+// Stage 2, per polarity, on the blocks stage 1 let through: N/2 contiguous ring pixels hold
+// one of each opposite pair (k, k + N/2), and an arc of n > N/2 both ends of one pair. So a
+// bright corner needs min over k of max(x_k, x_k+N/2) > p + t and max over k of their min
+// > p + t; dark is the dual. A third of the exact test's cost.
+template <int N, int n>
+HWY_INLINE void opposite_pairs_test(const RowWindow<N>& w, int x, V t, bool& bright, bool& dark) {
+  constexpr int half = N / 2;
+  const D du8;
+  const V p = hn::LoadU(du8, w.row[Circle<N>::kRadius] + x);
   V ring[N];
-#pragma GCC unroll 16
-  for (int k = 0; k < N; ++k) ring[k] = hn::LoadU(du8, w.ring(k, x));
-  V m = zero;
-  if (any_nonzero(maybe_bright)) m = hn::SaturatedSub(best_arc<N, n, true>(ring), hi);
-  if (any_nonzero(maybe_dark)) m = hn::Max(m, hn::SaturatedSub(lo, best_arc<N, n, false>(ring)));
-  // m = max(0, M - t): the corners are the non-zero lanes, their strength is m + t.
-  hn::StoreU(hn::IfThenZeroElse(hn::Eq(m, zero), hn::SaturatedAdd(m, t)), du8, out);
+  load_ring<N>(w, x, ring);
+  V min_p = hn::Max(ring[0], ring[half]), max_q = hn::Min(ring[0], ring[half]);
+  for (int k = 1; k < half; ++k) {
+    min_p = hn::Min(min_p, hn::Max(ring[k], ring[k + half]));
+    max_q = hn::Max(max_q, hn::Min(ring[k], ring[k + half]));
+  }
+  bright = any_nonzero(hn::SaturatedSub(hn::Min(min_p, max_q), hn::SaturatedAdd(p, t)));
+  dark = any_nonzero(hn::SaturatedSub(hn::SaturatedSub(p, t), hn::Max(min_p, max_q)));
+}
+
+// Stage 3, the exact strength of one polarity for the block at x: m = max(0, M - t) is
+// non-zero exactly for its corners, whose strength is m + t. Bright stores; dark, run after
+// bright on the same row, keeps the larger of the two.
+template <int N, int n, bool bright>
+HWY_INLINE void polarity_block(const RowWindow<N>& w, int x, V t, std::uint8_t* out) {
+  const D du8;
+  const V p = hn::LoadU(du8, w.row[Circle<N>::kRadius] + x);
+  V ring[N];
+  load_ring<N>(w, x, ring);
+  const V best = best_arc<N, n, bright>(ring);
+  const V m = bright ? hn::SaturatedSub(best, hn::SaturatedAdd(p, t))
+                     : hn::SaturatedSub(hn::SaturatedSub(p, t), best);
+  const V strength = hn::IfThenZeroElse(hn::Eq(m, hn::Zero(du8)), hn::SaturatedAdd(m, t));
+  hn::StoreU(bright ? strength : hn::Max(strength, hn::LoadU(du8, out)), du8, out);
+}
+
+// One row in passes over chunks of blocks, with no branch on the pixels: each stage writes
+// every block's index to the next stage's list and advances the count by its result. Which
+// blocks pass follows no pattern a predictor could learn, and a mispredicted branch per
+// block cost as much as the test. The row is zeroed first: blocks no stage-3 list holds stay
+// 0. The last block is shifted back to end at x_end; overlapping blocks write identical
+// values, so the order of their stores does not matter.
+constexpr int kChunkBlocks = 128;
+
+template <int N, int n>
+HWY_INLINE void classify_row(const RowWindow<N>& w, int x_begin, int x_end, V t,
+                             std::uint8_t* out) {
+  const D du8;
+  const int lanes = static_cast<int>(hn::Lanes(du8));
+  const V zero = hn::Zero(du8);
+  const int last = x_end - lanes;  // x_end - x_begin >= lanes
+  for (int x = x_begin; x < last; x += lanes) hn::StoreU(zero, du8, out + x);
+  hn::StoreU(zero, du8, out + last);
+  int candidate_at[kChunkBlocks + 1], bright_at[kChunkBlocks + 1], dark_at[kChunkBlocks + 1];
+  for (int chunk = x_begin;; chunk += kChunkBlocks * lanes) {
+    // Stage 1 over the chunk's whole blocks, then the shifted last block in the final chunk.
+    const bool final_chunk = last - chunk <= kChunkBlocks * lanes;
+    const int chunk_end = final_chunk ? last : chunk + kChunkBlocks * lanes;
+    int candidates = 0;
+    for (int x = chunk; x < chunk_end; x += lanes) {
+      const bool pass = cardinal_test<N, n>(w, x, t);
+      candidate_at[candidates] = x;
+      candidates += pass;
+    }
+    if (final_chunk) {
+      const bool pass = cardinal_test<N, n>(w, last, t);
+      candidate_at[candidates] = last;
+      candidates += pass;
+    }
+    int brights = 0, darks = 0;
+    for (int i = 0; i < candidates; ++i) {
+      const int at = candidate_at[i];
+      bool bright, dark;
+      opposite_pairs_test<N, n>(w, at, t, bright, dark);
+      bright_at[brights] = at;
+      dark_at[darks] = at;
+      brights += bright;
+      darks += dark;
+    }
+    for (int i = 0; i < brights; ++i) polarity_block<N, n, true>(w, bright_at[i], t, out + bright_at[i]);
+    for (int i = 0; i < darks; ++i) polarity_block<N, n, false>(w, dark_at[i], t, out + dark_at[i]);
+    if (final_chunk) break;
+  }
 }
 
 // One pixel, straight from the definition: for rows narrower than a block.
@@ -189,10 +270,7 @@ void classify_rows(const detail::BandJob& job) {
       for (int x = x_begin; x < x_end; ++x) out[x] = classify_pixel<N, n>(w, x, t_strict);
       continue;
     }
-    int x = x_begin;
-    for (; x + lanes <= x_end; x += lanes) classify_block<N, n>(w, x, t, out + x);
-    if (x < x_end)  // overlaps the previous block; rewrites the same values
-      classify_block<N, n>(w, x_end - lanes, t, out + (x_end - lanes));
+    classify_row<N, n>(w, x_begin, x_end, t, out);
   }
 }
 

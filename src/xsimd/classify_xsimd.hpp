@@ -9,8 +9,10 @@
 //   arcs of the max, then sat_sub(sat_sub(p, t), that)). The strength is m + t.
 // - Arc reductions share work: runs of even length L at the N/2 even ring indices (pairs,
 //   fours, eights), each extended by its neighbours to the arcs of length n around it.
-// - Before that, one test on the cardinal pixels 0, N/4, N/2, 3N/4 (an arc of n > N/2 holds
-//   one of each opposite pair; 12_16 three of the four) skips blocks where no lane passes.
+// - Three stages over lists of blocks, with no branch per block: a test on the cardinal
+//   pixels 0, N/4, N/2, 3N/4 (an arc of n > N/2 holds one of each opposite pair; 12_16 three
+//   of the four), then one on the N/2 opposite pairs per polarity, then the exact strength
+//   of each polarity that passed.
 // - Ring pixels are addressed as row pointer + x + dx with compile-time dx: seven row
 //   pointers fit in registers, sixteen run-time offsets do not.
 //
@@ -141,18 +143,23 @@ FASTCORNER_XSIMD_INLINE B best_arc(const B* x) {
   return best;
 }
 
-// Strength of the B::size pixels of the centre row starting at x, written to out.
-template <class Arch, int N, int n>
-FASTCORNER_XSIMD_INLINE void classify_block(const RowWindow<N>& w, int x,
-                                            const xsimd::batch<std::uint8_t, Arch>& t,
-                                            std::uint8_t* out) {
-  using B = xsimd::batch<std::uint8_t, Arch>;
+// Loads ring pixels 0 .. N-1 of the B::size centres starting at x (k folds to a constant).
+template <int N, class B>
+FASTCORNER_XSIMD_INLINE void load_ring(const RowWindow<N>& w, int x, B* ring) {
+#pragma GCC unroll 16
+  for (int k = 0; k < N; ++k) ring[k] = B::load_unaligned(w.ring(k, x));
+}
+
+// Stage 1, the cardinal pre-test of the block at x: a necessary condition on ring pixels 0,
+// N/4, N/2, 3N/4, thresholded after the min/max reductions (saturation is monotone). True
+// when any lane may be a corner of either polarity.
+template <int N, int n, class B>
+FASTCORNER_XSIMD_INLINE bool cardinal_test(const RowWindow<N>& w, int x, const B& t) {
   constexpr int q = N / 4;
-  const B zero(static_cast<std::uint8_t>(0));
   const B p = B::load_unaligned(w.row[Circle<N>::kRadius] + x);
   const B a = B::load_unaligned(w.ring(0, x)), b = B::load_unaligned(w.ring(q, x));
   const B c = B::load_unaligned(w.ring(2 * q, x)), d = B::load_unaligned(w.ring(3 * q, x));
-  // The cardinal test passes for a lane iff bright_key > p + t (dark_key < p - t).
+  // A lane passes iff bright_key > p + t (dark_key < p - t).
   B bright_key, dark_key;
   if (n >= 3 * q) {  // three of the four: both of one opposite pair, one of the other
     bright_key = vmax(vmin(vmin(a, c), vmax(b, d)), vmin(vmin(b, d), vmax(a, c)));
@@ -161,22 +168,92 @@ FASTCORNER_XSIMD_INLINE void classify_block(const RowWindow<N>& w, int x,
     bright_key = vmin(vmax(a, c), vmax(b, d));
     dark_key = vmax(vmin(a, c), vmin(b, d));
   }
-  const B hi = xsimd::sadd(p, t);
-  const B lo = xsimd::ssub(p, t);
-  const B maybe_bright = xsimd::ssub(bright_key, hi);
-  const B maybe_dark = xsimd::ssub(lo, dark_key);
-  if (!any_nonzero(vmax(maybe_bright, maybe_dark))) {  // the common case
-    zero.store_unaligned(out);
-    return;
-  }
+  return any_nonzero(
+      vmax(xsimd::ssub(bright_key, xsimd::sadd(p, t)), xsimd::ssub(xsimd::ssub(p, t), dark_key)));
+}
+
+// Stage 2, per polarity, on the blocks stage 1 let through: N/2 contiguous ring pixels hold
+// one of each opposite pair (k, k + N/2), and an arc of n > N/2 both ends of one pair. So a
+// bright corner needs min over k of max(x_k, x_k+N/2) > p + t and max over k of their min
+// > p + t; dark is the dual. A third of the exact test's cost.
+template <int N, int n, class B>
+FASTCORNER_XSIMD_INLINE void opposite_pairs_test(const RowWindow<N>& w, int x, const B& t,
+                                                 bool& bright, bool& dark) {
+  constexpr int half = N / 2;
+  const B p = B::load_unaligned(w.row[Circle<N>::kRadius] + x);
   B ring[N];
-#pragma GCC unroll 16
-  for (int k = 0; k < N; ++k) ring[k] = B::load_unaligned(w.ring(k, x));
-  B m = zero;
-  if (any_nonzero(maybe_bright)) m = xsimd::ssub(best_arc<N, n, true>(ring), hi);
-  if (any_nonzero(maybe_dark)) m = vmax(m, xsimd::ssub(lo, best_arc<N, n, false>(ring)));
-  // m = max(0, M - t): the corners are the non-zero lanes, their strength is m + t.
-  xsimd::select(m == zero, zero, xsimd::sadd(m, t)).store_unaligned(out);
+  load_ring<N>(w, x, ring);
+  B min_p = vmax(ring[0], ring[half]), max_q = vmin(ring[0], ring[half]);
+  for (int k = 1; k < half; ++k) {
+    min_p = vmin(min_p, vmax(ring[k], ring[k + half]));
+    max_q = vmax(max_q, vmin(ring[k], ring[k + half]));
+  }
+  bright = any_nonzero(xsimd::ssub(vmin(min_p, max_q), xsimd::sadd(p, t)));
+  dark = any_nonzero(xsimd::ssub(xsimd::ssub(p, t), vmax(min_p, max_q)));
+}
+
+// Stage 3, the exact strength of one polarity for the block at x: m = max(0, M - t) is
+// non-zero exactly for its corners, whose strength is m + t. Bright stores; dark, run after
+// bright on the same row, keeps the larger of the two.
+template <int N, int n, bool bright, class B>
+FASTCORNER_XSIMD_INLINE void polarity_block(const RowWindow<N>& w, int x, const B& t,
+                                            std::uint8_t* out) {
+  const B zero(static_cast<std::uint8_t>(0));
+  const B p = B::load_unaligned(w.row[Circle<N>::kRadius] + x);
+  B ring[N];
+  load_ring<N>(w, x, ring);
+  const B best = best_arc<N, n, bright>(ring);
+  const B m = bright ? xsimd::ssub(best, xsimd::sadd(p, t)) : xsimd::ssub(xsimd::ssub(p, t), best);
+  const B strength = xsimd::select(m == zero, zero, xsimd::sadd(m, t));
+  (bright ? strength : vmax(strength, B::load_unaligned(out))).store_unaligned(out);
+}
+
+// One row in passes over chunks of blocks, with no branch on the pixels: each stage writes
+// every block's index to the next stage's list and advances the count by its result. Which
+// blocks pass follows no pattern a predictor could learn, and a mispredicted branch per
+// block cost as much as the test. The row is zeroed first: blocks no stage-3 list holds stay
+// 0. The last block is shifted back to end at x_end; overlapping blocks write identical
+// values, so the order of their stores does not matter.
+constexpr int kChunkBlocks = 128;
+
+template <int N, int n, class B>
+FASTCORNER_XSIMD_INLINE void classify_row(const RowWindow<N>& w, int x_begin, int x_end,
+                                          const B& t, std::uint8_t* out) {
+  constexpr int lanes = static_cast<int>(B::size);
+  const B zero(static_cast<std::uint8_t>(0));
+  const int last = x_end - lanes;  // x_end - x_begin >= lanes
+  for (int x = x_begin; x < last; x += lanes) zero.store_unaligned(out + x);
+  zero.store_unaligned(out + last);
+  int candidate_at[kChunkBlocks + 1], bright_at[kChunkBlocks + 1], dark_at[kChunkBlocks + 1];
+  for (int chunk = x_begin;; chunk += kChunkBlocks * lanes) {
+    // Stage 1 over the chunk's whole blocks, then the shifted last block in the final chunk.
+    const bool final_chunk = last - chunk <= kChunkBlocks * lanes;
+    const int chunk_end = final_chunk ? last : chunk + kChunkBlocks * lanes;
+    int candidates = 0;
+    for (int x = chunk; x < chunk_end; x += lanes) {
+      const bool pass = cardinal_test<N, n>(w, x, t);
+      candidate_at[candidates] = x;
+      candidates += pass;
+    }
+    if (final_chunk) {
+      const bool pass = cardinal_test<N, n>(w, last, t);
+      candidate_at[candidates] = last;
+      candidates += pass;
+    }
+    int brights = 0, darks = 0;
+    for (int i = 0; i < candidates; ++i) {
+      const int at = candidate_at[i];
+      bool bright, dark;
+      opposite_pairs_test<N, n>(w, at, t, bright, dark);
+      bright_at[brights] = at;
+      dark_at[darks] = at;
+      brights += bright;
+      darks += dark;
+    }
+    for (int i = 0; i < brights; ++i) polarity_block<N, n, true>(w, bright_at[i], t, out + bright_at[i]);
+    for (int i = 0; i < darks; ++i) polarity_block<N, n, false>(w, dark_at[i], t, out + dark_at[i]);
+    if (final_chunk) break;
+  }
 }
 
 // One pixel, straight from the definition: for rows narrower than a block.
@@ -219,10 +296,7 @@ void classify_rows(const detail::BandJob& job) {
       for (int x = x_begin; x < x_end; ++x) out[x] = classify_pixel<N, n>(w, x, t_strict);
       continue;
     }
-    int x = x_begin;
-    for (; x + lanes <= x_end; x += lanes) classify_block<Arch, N, n>(w, x, t, out + x);
-    if (x < x_end)  // overlaps the previous block; rewrites the same values
-      classify_block<Arch, N, n>(w, x_end - lanes, t, out + (x_end - lanes));
+    classify_row<N, n>(w, x_begin, x_end, t, out);
   }
 }
 
