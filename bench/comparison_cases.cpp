@@ -31,6 +31,15 @@ bool opencv_comparable(const fastcorner::Options& o) {
                                            : o.nms == fastcorner::Nms::none);
 }
 
+// 7_12 and 5_8: OpenCV has these types but its results are wrong there (docs/SPEC.md,
+// section 7), so only its time is compared, never its keypoints.
+bool opencv_times_only(const fastcorner::Options& o) {
+  return (o.pattern == fastcorner::Pattern::p7_12 || o.pattern == fastcorner::Pattern::p5_8) &&
+         o.comparison == fastcorner::Comparison::strict &&
+         (o.nms == fastcorner::Nms::strict ? o.score == fastcorner::Score::threshold
+                                           : o.nms == fastcorner::Nms::none);
+}
+
 bool same_keypoints(const std::vector<fastcorner::Keypoint>& a, const std::vector<fastcorner::Keypoint>& b) {
   if (a.size() != b.size()) return false;
   for (std::size_t i = 0; i < a.size(); ++i)
@@ -54,15 +63,17 @@ void compare_with_opencv(benchmark::State& state, const Frame& frame, fastcorner
   // A buffer with room to spare: the timed calls are the allocation-free form.
   std::vector<fastcorner::Keypoint> buffer(reference.size() + 1024);
 
-  const bool with_cv = opencv != OpenCvMode::none && OpenCvFast::available() && opencv_comparable(options);
+  const bool times_only = opencv_times_only(options);
+  const bool with_cv = opencv != OpenCvMode::none && OpenCvFast::available() &&
+                       (opencv_comparable(options) || times_only);
   const bool nms = options.nms != fastcorner::Nms::none;
   OpenCvFast cv;
   bool identical = false;
   std::string why;
   if (with_cv) {
     OpenCvFast::configure(opencv == OpenCvMode::optimized);
-    cv.detect(view, options.threshold, nms);
-    identical = cv.same_as(reference, nms, why);
+    cv.detect(view, options.threshold, nms, options.pattern);
+    identical = !times_only && cv.same_as(reference, nms, why);
   }
 
   std::vector<double> fc_s, cv_s, floor_s, ratio;
@@ -75,7 +86,7 @@ void compare_with_opencv(benchmark::State& state, const Frame& frame, fastcorner
     const Clock::time_point t0 = Clock::now();
     r = detector.detect(view, options, buffer.data(), buffer.size());
     const Clock::time_point t1 = Clock::now();
-    if (with_cv) cv_found = cv.detect(view, options.threshold, nms);
+    if (with_cv) cv_found = cv.detect(view, options.threshold, nms, options.pattern);
     const Clock::time_point t2 = Clock::now();
     benchmark::DoNotOptimize(sum_pixels(view.data, view.width, view.height, view.stride));
     const Clock::time_point t3 = Clock::now();
@@ -102,9 +113,14 @@ void compare_with_opencv(benchmark::State& state, const Frame& frame, fastcorner
     state.counters["cv_MPix_s"] = frame.megapixels() / c;
     state.counters["cv_keypoints"] = static_cast<double>(cv_found);
     state.counters["cv_x_floor"] = c / fl;
-    state.counters["identical"] = identical ? 1 : 0;
-    if (identical) state.counters["speedup"] = median(ratio);
-    else label += " MISMATCH with OpenCV (no ratio reported): " + why;
+    if (times_only) {
+      state.counters["time_ratio"] = median(ratio);  // OpenCV time / ours; outputs differ
+      label += " (times only: OpenCV's 7_12/5_8 results are wrong, SPEC section 7)";
+    } else {
+      state.counters["identical"] = identical ? 1 : 0;
+      if (identical) state.counters["speedup"] = median(ratio);
+      else label += " MISMATCH with OpenCV (no ratio reported): " + why;
+    }
     label += opencv == OpenCvMode::optimized ? " vs cv::FAST" : " vs cv::FAST setUseOptimized(false)";
   }
   state.SetLabel(label);

@@ -24,11 +24,16 @@ void OpenCvFast::configure(bool use_optimized) {
 OpenCvFast::OpenCvFast() : state_(new State) {}
 OpenCvFast::~OpenCvFast() = default;
 
-std::size_t OpenCvFast::detect(const fastcorner::ImageView& view, int threshold, bool nms) {
+std::size_t OpenCvFast::detect(const fastcorner::ImageView& view, int threshold, bool nms,
+                               fastcorner::Pattern pattern) {
   // A header over the caller's bytes: no copy, the same pixels fastcorner reads.
   const cv::Mat image(view.height, view.width, CV_8UC1, const_cast<std::uint8_t*>(view.data),
                       static_cast<std::size_t>(view.stride));
-  cv::FAST(image, state_->keypoints, threshold, nms, cv::FastFeatureDetector::TYPE_9_16);
+  const cv::FastFeatureDetector::DetectorType type =
+      pattern == fastcorner::Pattern::p7_12  ? cv::FastFeatureDetector::TYPE_7_12
+      : pattern == fastcorner::Pattern::p5_8 ? cv::FastFeatureDetector::TYPE_5_8
+                                             : cv::FastFeatureDetector::TYPE_9_16;
+  cv::FAST(image, state_->keypoints, threshold, nms, type);
   return state_->keypoints.size();
 }
 

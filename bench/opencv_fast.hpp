@@ -22,8 +22,10 @@ class OpenCvFast {
 
   OpenCvFast();
   ~OpenCvFast();
-  // cv::FAST(TYPE_9_16) on the view; returns the number of keypoints.
-  std::size_t detect(const fastcorner::ImageView& view, int threshold, bool nms);
+  // cv::FAST on the view with the type of `pattern` (9_16, 7_12 or 5_8; anything else is
+  // run as 9_16); returns the number of keypoints.
+  std::size_t detect(const fastcorner::ImageView& view, int threshold, bool nms,
+                     fastcorner::Pattern pattern = fastcorner::Pattern::p9_16);
   // Are the last keypoints exactly `expected` (points, order, and responses when `nms`)?
   // If not, `why` says where they first differ.
   bool same_as(const std::vector<fastcorner::Keypoint>& expected, bool nms, std::string& why) const;

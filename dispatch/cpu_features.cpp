@@ -34,6 +34,7 @@ CpuFeatures detect() {
   f.ssse3 = (ecx >> 9) & 1;
   f.sse41 = (ecx >> 19) & 1;
   f.sse42 = (ecx >> 20) & 1;
+  f.popcnt = (ecx >> 23) & 1;
   const bool osxsave = (ecx >> 27) & 1;
   const bool avx = (ecx >> 28) & 1;
   unsigned long long xcr0 = 0;
@@ -46,6 +47,7 @@ CpuFeatures detect() {
   const bool avx512bw = (ebx >> 30) & 1;
   f.avx512bw = f.avx2 && os_zmm && avx512f && avx512bw;
   f.avx512vbmi = f.avx512bw && ((ecx >> 1) & 1);
+  f.avx512vbmi2 = f.avx512bw && ((ecx >> 6) & 1);
   f.avx512cd = f.avx512bw && ((ebx >> 28) & 1);
   f.avx512dq = f.avx512bw && ((ebx >> 17) & 1);
   f.avx512vl = f.avx512bw && ((ebx >> 31) & 1);

@@ -13,6 +13,8 @@ struct CpuFeatures {
   bool avx2 = false;        // CPUID AVX2 and the OS saves YMM state
   bool avx512bw = false;    // CPUID AVX-512 F+BW and the OS saves opmask and ZMM state
   bool avx512vbmi = false;  // with avx512bw
+  bool avx512vbmi2 = false; // with avx512bw: byte compress and expand
+  bool popcnt = false;
   bool avx512cd = false;    // with avx512bw (the set xsimd and Highway build AVX-512 with)
   bool avx512dq = false;    // with avx512bw
   bool avx512vl = false;    // with avx512bw

@@ -12,6 +12,7 @@ namespace tree { void classify_band(const detail::BandJob& job); }
 namespace sse2 { void classify_band(const detail::BandJob& job); }
 namespace avx2 { void classify_band(const detail::BandJob& job); }
 namespace avx512 { void classify_band(const detail::BandJob& job); }
+namespace avx512_vbmi2 { void classify_band(const detail::BandJob& job); }
 namespace neon { void classify_band(const detail::BandJob& job); }
 namespace xsimd_sse2 { void classify_band(const detail::BandJob& job); }
 namespace xsimd_avx2 { void classify_band(const detail::BandJob& job); }

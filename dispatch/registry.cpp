@@ -19,9 +19,15 @@ bool always() { return true; }
 bool has_sse2() { return cpu_features().sse2; }
 bool has_avx2() { return cpu_features().avx2; }
 bool has_avx512bw() { return cpu_features().avx512bw; }
+bool has_avx512vbmi2() { return cpu_features().avx512vbmi2 && cpu_features().popcnt; }
 bool has_neon() { return cpu_features().neon; }
 
 
+#ifdef FASTCORNER_WITH_AVX512_VBMI2
+constexpr ClassifyBandFn kAvx512Vbmi2 = &avx512_vbmi2::classify_band;
+#else
+constexpr ClassifyBandFn kAvx512Vbmi2 = nullptr;
+#endif
 #ifdef FASTCORNER_WITH_AVX512
 constexpr ClassifyBandFn kAvx512 = &avx512::classify_band;
 #else
@@ -127,6 +133,8 @@ constexpr ClassifyBandFn kTree = nullptr;
 #endif
 
 const KernelEntry kRegistry[] = {
+    {"avx512-vbmi2", "x86 AVX-512 VBMI2, 64 pixels per step, candidate lanes compacted",
+     kAvx512Vbmi2, has_avx512vbmi2, true},
     {"avx512", "x86 AVX-512BW, 64 pixels per step", kAvx512, has_avx512bw, true},
     {"xsimd-avx512", "xsimd on x86 AVX-512BW, 64 pixels per step (portable)", kXsimdAvx512,
      has_xsimd_avx512, true},

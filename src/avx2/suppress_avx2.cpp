@@ -49,6 +49,16 @@ int suppress_strict_threshold(const std::uint8_t* up, const std::uint8_t* cur,
                               std::int32_t* xs, std::int32_t* scores) {
   const __m256i offset_v = _mm256_set1_epi8(static_cast<char>(offset));
   int n = 0, x = x_begin;
+  for (; x + 256 <= x_end; x += 256) {  // most of the map is zero: skip it 256 bytes at a time
+    const __m256i any = _mm256_or_si256(
+        _mm256_or_si256(_mm256_or_si256(load(cur + x), load(cur + x + 32)),
+                        _mm256_or_si256(load(cur + x + 64), load(cur + x + 96))),
+        _mm256_or_si256(_mm256_or_si256(load(cur + x + 128), load(cur + x + 160)),
+                        _mm256_or_si256(load(cur + x + 192), load(cur + x + 224))));
+    if (_mm256_testz_si256(any, any)) continue;
+    for (int h = 0; h < 256; h += 32)
+      n = append(keep_32(up, cur, down, x + h, offset_v), cur, x + h, offset, xs, scores, n);
+  }
   for (; x + 64 <= x_end; x += 64) {
     const __m256i a = load(cur + x), b = load(cur + x + 32);
     const __m256i any = _mm256_or_si256(a, b);

@@ -119,10 +119,11 @@ __attribute__((always_inline)) inline void load_ring_all(const RowWindow<N>& w, 
 // ring pixels 0, N/4, N/2, 3N/4. Saturating subtraction is monotone, so thresholds can be
 // applied after min/max reductions instead of to each ring pixel: "one of each opposite pair
 // brighter" is min(max(x0, x2), max(x1, x3)) > p + t; for 12_16, "three of four" is the
-// second smallest of the four > p + t. True when any lane may be a corner of either polarity.
+// second smallest of the four > p + t. Non-zero in the lanes that may be a corner of either
+// polarity.
 template <int N, int n>
-__attribute__((always_inline)) inline bool cardinal_test(const RowWindow<N>& w, int x,
-                                                         typename O::V tv) {
+__attribute__((always_inline)) inline typename O::V cardinal_candidates(const RowWindow<N>& w,
+                                                                        int x, typename O::V tv) {
   using V = typename O::V;
   constexpr int q = N / 4;
   constexpr int R = Circle<N>::kRadius;
@@ -137,7 +138,12 @@ __attribute__((always_inline)) inline bool cardinal_test(const RowWindow<N>& w, 
     bright_key = O::min(O::max(a, c), O::max(b, d));
     dark_key = O::max(O::min(a, c), O::min(b, d));
   }
-  return O::any(O::max(O::subs(bright_key, O::adds(p, tv)), O::subs(O::subs(p, tv), dark_key)));
+  return O::max(O::subs(bright_key, O::adds(p, tv)), O::subs(O::subs(p, tv), dark_key));
+}
+template <int N, int n>
+__attribute__((always_inline)) inline bool cardinal_test(const RowWindow<N>& w, int x,
+                                                         typename O::V tv) {
+  return O::any(cardinal_candidates<N, n>(w, x, tv));
 }
 
 // Stage 2, on the blocks stage 1 let through: a stronger necessary condition per polarity
@@ -237,6 +243,90 @@ __attribute__((always_inline)) inline void classify_row(const RowWindow<N>& w, i
   }
 }
 
+#if defined(FASTCORNER_X86_COMPACT_LANES)
+// The row with lane compaction (AVX-512 VBMI2: byte compress and expand). On photographs a
+// 64-pixel block almost always holds some pixel that passes stage 1 (60 to 97% of blocks)
+// while only 4 to 23% of the pixels do, so an exact test per block spends most of its work
+// on lanes that cannot be corners. Here, per chunk of blocks:
+//   A. stage 1 per block gives the mask of candidate lanes; blocks with any are listed;
+//   B. the centre and ring pixels of the candidates are compressed into dense staging rows
+//      (compress issues on another port than the min/max of the exact test);
+//   C. the exact strength of both polarities runs on the staging rows, 64 candidates a step;
+//   D. each listed block's strengths are expanded back to its lanes (zero elsewhere).
+// Lanes past the last candidate in the last step of C hold stale bytes; their results are
+// never expanded. No branch depends on the pixels. The row is zeroed first; an overlapping
+// last block writes the same values as its neighbour (non-candidates are 0 in both).
+enum { kCompactBlocks = 16 };  // 1 KiB of pixels per chunk: the staging rows stay in L1
+
+template <int N, int... k>
+__attribute__((always_inline)) inline void compress_ring_all(const RowWindow<N>& w, int x,
+                                                             std::uint64_t lanes,
+                                                             std::uint8_t (*stage)[kCompactBlocks * O::kLanes + O::kLanes],
+                                                             int at, std::integer_sequence<int, k...>) {
+  ((O::store(stage[k] + at, O::compress(lanes, load_ring<N, k>(w, x)))), ...);
+}
+
+template <int N, int n>
+__attribute__((always_inline)) inline void classify_row_compacted(const RowWindow<N>& w,
+                                                                  int x_begin, int x_end,
+                                                                  typename O::V tv,
+                                                                  std::uint8_t* out) {
+  using V = typename O::V;
+  constexpr int W = O::kLanes;
+  constexpr int R = Circle<N>::kRadius;
+  constexpr int kStage = kCompactBlocks * W + W;
+  const int last = x_end - W;  // x_end - x_begin >= W
+  for (int x = x_begin; x < last; x += W) O::store(out + x, O::zero());
+  O::store(out + last, O::zero());
+  alignas(64) std::uint8_t stage[N + 1][kStage];  // ring pixels 0 .. N-1, then the centre
+  alignas(64) std::uint8_t strength[kStage];
+  int block_at[kCompactBlocks + 1];
+  std::uint64_t block_lanes[kCompactBlocks + 1];
+  for (int chunk = x_begin;; chunk += kCompactBlocks * W) {
+    const bool final_chunk = last - chunk <= kCompactBlocks * W;
+    const int chunk_end = final_chunk ? last : chunk + kCompactBlocks * W;
+    int blocks = 0;
+    auto list_candidates = [&](int x) __attribute__((always_inline)) {
+      const std::uint64_t lanes = O::nonzero_lanes(cardinal_candidates<N, n>(w, x, tv));
+      block_at[blocks] = x;
+      block_lanes[blocks] = lanes;
+      blocks += lanes != 0;
+    };
+    for (int x = chunk; x < chunk_end; x += W) list_candidates(x);
+    if (final_chunk) list_candidates(last);
+    // B and C interleaved: each full step of candidates is tested as soon as it is staged,
+    // so the compresses of one block overlap the min/max of the step before.
+    auto exact_step = [&](int j) __attribute__((always_inline)) {
+      V ring[N];
+      for (int k = 0; k < N; ++k) ring[k] = O::load(stage[k] + j);
+      const V p = O::load(stage[N] + j);
+      const V m = O::max(O::subs(best_arc<N, n, true>(ring), O::adds(p, tv)),
+                         O::subs(O::subs(p, tv), best_arc<N, n, false>(ring)));
+      O::store(strength + j, O::keep_nonzero(m, O::adds(m, tv)));
+    };
+    int count = 0, tested = 0;
+    for (int i = 0; i < blocks; ++i) {
+      const int x = block_at[i];
+      const std::uint64_t lanes = block_lanes[i];
+      O::store(stage[N] + count, O::compress(lanes, O::load(w.row[R] + x)));
+      compress_ring_all<N>(w, x, lanes, stage, count, std::make_integer_sequence<int, N>());
+      count += O::count(lanes);
+      if (count - tested >= W) {
+        exact_step(tested);
+        tested += W;
+      }
+    }
+    if (tested < count) exact_step(tested);  // the partial last step
+    int from = 0;
+    for (int i = 0; i < blocks; ++i) {
+      O::store(out + block_at[i], O::expand(block_lanes[i], O::load(strength + from)));
+      from += O::count(block_lanes[i]);
+    }
+    if (final_chunk) break;
+  }
+}
+#endif
+
 // One pixel, for rows narrower than a block: the same definition in plain ints.
 template <int N, int n>
 std::uint8_t classify_pixel(const RowWindow<N>& w, int x, int t) {
@@ -283,7 +373,11 @@ void classify_rows(const detail::BandJob& job) {
       for (int x = x_begin; x < x_end; ++x) out[x] = classify_pixel<N, n>(w, x, t);
       continue;
     }
+#if defined(FASTCORNER_X86_COMPACT_LANES)
+    classify_row_compacted<N, n>(w, x_begin, x_end, tv, out);
+#else
     classify_row<N, n>(w, x_begin, x_end, tv, out);
+#endif
   }
 }
 
