@@ -7,11 +7,33 @@
 
 namespace fastcorner {
 namespace detail {
+namespace {
+
+inline void cpu_relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#elif defined(__aarch64__) || defined(__arm__)
+  __asm__ __volatile__("yield");
+#endif
+}
+
+// Spins until done() or until `limit` has passed; returns done().
+template <class Done>
+bool spin_until(Done done, std::chrono::microseconds limit) {
+  const auto start = std::chrono::steady_clock::now();
+  for (unsigned i = 1;; ++i) {
+    if (done()) return true;
+    cpu_relax();
+    if (i % 256 == 0 && std::chrono::steady_clock::now() - start > limit) return done();
+  }
+}
+
+}  // namespace
 
 ThreadPool::~ThreadPool() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    stop_ = true;
+    stop_.store(true, std::memory_order_release);
   }
   wake_.notify_all();
   for (std::thread& t : threads_) t.join();
@@ -26,7 +48,8 @@ int ThreadPool::ensure_helpers(int helpers) noexcept {
       // No run is in progress (runs are synchronous on the only calling thread), so the
       // generation is stable: a new helper starts by waiting for the next one.
       const int index = static_cast<int>(threads_.size());
-      threads_.emplace_back(&ThreadPool::helper_loop, this, index, generation_);
+      threads_.emplace_back(&ThreadPool::helper_loop, this, index,
+                            generation_.load(std::memory_order_relaxed));
     }
 #if defined(__cpp_exceptions)
   } catch (...) {
@@ -48,21 +71,36 @@ void ThreadPool::run(int participants, Task task, void* context) noexcept {
     context_ = context;
     participants_ = participants;
     open_ = true;
-    ++generation_;
+    generation_.store(generation_.load(std::memory_order_relaxed) + 1, std::memory_order_release);
   }
-  wake_.notify_all();
+  wake_.notify_all();  // for helpers asleep; spinning ones see the generation
   task(context, 0);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    open_ = false;  // late helpers stay out: the work is done
+  }
+  // The helpers still inside are working on their last band: spin, then sleep.
+  auto finished = [this] { return active_.load(std::memory_order_acquire) == 0; };
+  if (spin_until(finished, kSpin)) return;
   std::unique_lock<std::mutex> lock(mutex_);
-  open_ = false;  // late helpers stay out: the work is done
-  done_.wait(lock, [this] { return active_ == 0; });
+  done_.wait(lock, finished);
 }
 
 void ThreadPool::helper_loop(int index, std::uint64_t seen_generation) {
   std::unique_lock<std::mutex> lock(mutex_);
+  auto called = [&] {
+    return stop_.load(std::memory_order_acquire) ||
+           generation_.load(std::memory_order_acquire) != seen_generation;
+  };
   for (;;) {
-    wake_.wait(lock, [&] { return stop_ || generation_ != seen_generation; });
+    if (!called()) {  // spin a little for the next frame, then sleep
+      lock.unlock();
+      spin_until(called, kSpin);
+      lock.lock();
+      wake_.wait(lock, called);
+    }
     if (stop_) return;
-    seen_generation = generation_;
+    seen_generation = generation_.load(std::memory_order_relaxed);
     if (!open_ || index + 1 >= participants_) continue;  // too late, or not needed
     ++active_;
     const Task task = task_;

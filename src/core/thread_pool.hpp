@@ -8,9 +8,17 @@
 // when the caller is done it closes the run and waits only for helpers already inside it.
 // On a loaded machine a helper the scheduler wakes late then costs nothing, instead of
 // holding the frame for a whole time slice. No OpenMP or TBB is involved.
+//
+// Waking a sleeping thread takes tens of microseconds on a virtual machine, a tenth of a
+// 1080p frame. So after a run a helper spins (with a pause instruction) for up to kSpin
+// before it goes to sleep, and the caller spins for the helpers it waits on the same way:
+// frames that follow each other closely never pay a wake-up. A helper idle for longer
+// sleeps, so an idle Detector costs nothing.
 #ifndef FASTCORNER_SRC_CORE_THREAD_POOL_HPP
 #define FASTCORNER_SRC_CORE_THREAD_POOL_HPP
 
+#include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <mutex>
@@ -42,6 +50,7 @@ class ThreadPool {
 
  private:
   void helper_loop(int index, std::uint64_t seen_generation);
+  static constexpr std::chrono::microseconds kSpin{250};
 
   std::mutex mutex_;
   std::condition_variable wake_;  // helpers wait here for a new generation
@@ -50,10 +59,11 @@ class ThreadPool {
   Task task_ = nullptr;
   void* context_ = nullptr;
   int participants_ = 0;
-  int active_ = 0;     // helpers inside the current run's task
-  bool open_ = false;  // helpers may still join the current run
-  std::uint64_t generation_ = 0;
-  bool stop_ = false;
+  // Written under mutex_; atomic so that spinning threads can read them without it.
+  std::atomic<int> active_{0};  // helpers inside the current run's task
+  bool open_ = false;           // helpers may still join the current run
+  std::atomic<std::uint64_t> generation_{0};
+  std::atomic<bool> stop_{false};
 };
 
 }  // namespace detail
