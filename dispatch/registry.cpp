@@ -133,17 +133,21 @@ constexpr ClassifyBandFn kTree = nullptr;
 #endif
 
 const KernelEntry kRegistry[] = {
+    // Priority on x86 as measured (docs/kernels-x86.md): avx2 first. 512-bit byte min/max
+    // issue on one port of the Intel cores that have AVX-512, against two for 256 bits, so
+    // the AVX-512 kernels do the same work per cycle on 64-pixel blocks that pass the
+    // pre-tests more often; on the photographs they came out 3 to 6% slower than avx2.
+    {"avx2", "x86 AVX2, 32 pixels per step", kAvx2, has_avx2, true},
     {"avx512-vbmi2", "x86 AVX-512 VBMI2, 64 pixels per step, candidate lanes compacted",
      kAvx512Vbmi2, has_avx512vbmi2, true},
     {"avx512", "x86 AVX-512BW, 64 pixels per step", kAvx512, has_avx512bw, true},
+    {"xsimd-avx2", "xsimd on x86 AVX2, 32 pixels per step (portable)", kXsimdAvx2, has_avx2, true},
+    {"hwy-avx2", "Google Highway, AVX2 target, 32 pixels per step (portable)", kHwyAvx2,
+     has_avx2, true},
     {"xsimd-avx512", "xsimd on x86 AVX-512BW, 64 pixels per step (portable)", kXsimdAvx512,
      has_xsimd_avx512, true},
     {"hwy-avx3", "Google Highway, AVX3 target (AVX-512), 64 pixels per step (portable)",
      kHwyAvx3, has_hwy_avx3, true},
-    {"avx2", "x86 AVX2, 32 pixels per step", kAvx2, has_avx2, true},
-    {"xsimd-avx2", "xsimd on x86 AVX2, 32 pixels per step (portable)", kXsimdAvx2, has_avx2, true},
-    {"hwy-avx2", "Google Highway, AVX2 target, 32 pixels per step (portable)", kHwyAvx2,
-     has_avx2, true},
     {"sse2", "x86 SSE2, 16 pixels per step", kSse2, has_sse2, true},
     {"xsimd-sse2", "xsimd on x86 SSE2, 16 pixels per step (portable)", kXsimdSse2, has_sse2, true},
     {"hwy-sse4", "Google Highway, SSE4 target, 16 pixels per step (portable)", kHwySse4,

@@ -146,6 +146,46 @@ def baseline_table(rows):
     return lines
 
 
+def geomean(values):
+    values = [v for v in values if v and v > 0]
+    if not values:
+        return None
+    product = 1.0
+    for v in values:
+        product *= v
+    return product ** (1.0 / len(values))
+
+
+def bars_table(matrix, baseline):
+    """The issues' speed bars from this run: photographs at their own size and 1920x1080."""
+    frames = lambda size: size.endswith("-own") or size == "1920x1080"
+    rows = [r for r in matrix if frames(r["parts"][5]) and r["parts"][3] == "nms"]
+    kernels = []
+    for r in rows:
+        if r["parts"][1] not in kernels:
+            kernels.append(r["parts"][1])
+    ms = {(r["parts"][1], r["parts"][2], r["parts"][4], r["parts"][5]): r["ms"] for r in rows}
+    lines = ["| kernel | 9_16 vs cv::FAST: geomean (worst) | 7_12 vs cv::FAST, times only | "
+             "5_8 vs cv::FAST, times only | 9_16 time of avx2 / this kernel |",
+             "|---|---:|---:|---:|---:|"]
+    for k in kernels:
+        cells = []
+        for pattern, key in (("9_16", "speedup"), ("7_12", "time_ratio"), ("5_8", "time_ratio")):
+            values = [r[key] for r in rows if r["parts"][1] == k and r["parts"][2] == pattern and key in r]
+            g = geomean(values)
+            cells.append(f"{g:.2f}x ({min(values):.2f}x)" if g else "-")
+        vs_avx2 = [ms[("avx2", "9_16", ph, sz)] / v for (kk, pat, ph, sz), v in ms.items()
+                   if kk == k and pat == "9_16" and ("avx2", "9_16", ph, sz) in ms]
+        g = geomean(vs_avx2)
+        cells.append(f"{g:.2f}" if g else "-")
+        lines.append(f"| {k} | " + " | ".join(cells) + " |")
+    base = [r["speedup"] for r in baseline if frames(r["parts"][3]) and "speedup" in r]
+    if base:
+        lines += ["", f"sse2 vs cv::FAST's SSE2 path (setUseOptimized(false)), 9_16: geomean "
+                  f"{geomean(base):.2f}x, worst {min(base):.2f}x over {len(base)} frames."]
+    return lines
+
+
 PALETTE = ["#1b6ca8", "#e07b00", "#2e8b57", "#b03060", "#6a5acd", "#8b6914", "#008b8b",
            "#cd5c5c", "#4682b4", "#9acd32", "#d2691e", "#708090", "#ff1493", "#556b2f"]
 OPENCV_COLOUR = "#444444"
@@ -266,6 +306,14 @@ def main():
             md += [f"### Every kernel at {size}", ""] + kernel_table(matrix, size) + [""]
             if not plot_groups:
                 plot_groups, plot_size = kernel_groups(matrix), size
+    if "matrix" in by_family:
+        md += ["### The bars of the issues, from this run", "",
+               "Every kernel measured, one thread, t=20, strict NMS, over the photographs at "
+               "their own size and at 1920x1080: geometric mean (and worst frame) of cv::FAST "
+               "time / kernel time (9_16 only where the keypoints are identical; 7_12 and 5_8 "
+               "times only, since OpenCV's results are wrong there, SPEC section 7), and the "
+               "time of the avx2 kernel over this kernel's (above 1: faster than avx2).", ""]
+        md += bars_table(by_family["matrix"], by_family.get("baseline", [])) + [""]
     if "baseline" in by_family:
         md += ["### sse2 kernel vs cv::FAST's SSE2 path (cv::setUseOptimized(false))", ""]
         md += baseline_table(by_family["baseline"]) + [""]
