@@ -1,5 +1,5 @@
-// The block algorithm of the hand-written x86 kernels (SSE2, AVX2, AVX-512): strength of
-// W = O::kLanes pixels of a row at once, in unsigned 8-bit lanes.
+// The block algorithm of the hand-written x86 kernels (SSE2, AVX2, AVX-512, AVX-512 VBMI2):
+// strength of W = O::kLanes pixels of a row at once, in unsigned 8-bit lanes.
 //
 // Textually included by each ISA file INSIDE its own `namespace fastcorner::<isa> {
 // namespace { ... } }` after it has defined `struct O` (the few intrinsics it needs), so
@@ -17,9 +17,10 @@
 // L that starts at an even ring index, so only N/2 runs of each even length are formed
 // (pairs, then fours, then eights, ...), and each is extended by its two neighbours.
 //
-// Before that, a necessary condition on the four cardinal pixels 0, N/4, N/2, 3N/4 skips
-// blocks where no lane can be a corner: an arc of n > N/2 holds one pixel of each
-// opposite pair, and for 12_16 three of the four.
+// Before that, two cheaper necessary conditions sort the blocks, without a branch per block
+// (classify_row): the four cardinal pixels 0, N/4, N/2, 3N/4, then all N/2 opposite pairs
+// per polarity; the exact strength runs only on the blocks and polarities that pass. With
+// VBMI2 (FASTCORNER_X86_COMPACT_LANES) the candidate lanes are compacted instead.
 //
 // Tails: the last block of a row is shifted back to end exactly at width - radius, so no
 // load leaves the view; rows narrower than one block go pixel by pixel.
