@@ -66,7 +66,7 @@ const char* OpenCvFast::version() { return ""; }
 void OpenCvFast::configure(bool) {}
 OpenCvFast::OpenCvFast() = default;
 OpenCvFast::~OpenCvFast() = default;
-std::size_t OpenCvFast::detect(const fastcorner::ImageView&, int, bool) { return 0; }
+std::size_t OpenCvFast::detect(const fastcorner::ImageView&, int, bool, fastcorner::Pattern) { return 0; }
 bool OpenCvFast::same_as(const std::vector<fastcorner::Keypoint>&, bool, std::string& why) const {
   why = "built without OpenCV";
   return false;

@@ -7,9 +7,14 @@
 #   simd   xsimd and Highway (the portable kernels)
 #   eval   Eigen and OpenCV (repeatability evaluation)
 #   cross  ARM cross compilers and qemu
+#   cross-bench  the cross group, plus Google Benchmark for arm64 and armhf (Debian's
+#          libbenchmark-dev:ARCH and libbenchmark1debian:ARCH, fetched with dpkg's multiarch
+#          support and unpacked, not installed, into $FASTCORNER_CROSS_GBENCH_ROOT/<triple>,
+#          default /opt/fastcorner-cross-gbench; docs/cross.md says why)
 #   fuzz   clang and its runtime (libFuzzer)
 set -euo pipefail
 groups=("$@")
+cross_bench=0
 [ ${#groups[@]} -gt 0 ] || groups=(core)
 pkgs=()
 for g in "${groups[@]}"; do
@@ -19,6 +24,8 @@ for g in "${groups[@]}"; do
     simd) pkgs+=(libxsimd-dev libhwy-dev) ;;
     eval) pkgs+=(libeigen3-dev libopencv-dev) ;;
     cross) pkgs+=(g++-aarch64-linux-gnu g++-arm-linux-gnueabihf qemu-user googletest) ;;
+    cross-bench) pkgs+=(g++-aarch64-linux-gnu g++-arm-linux-gnueabihf qemu-user googletest)
+                 cross_bench=1 ;;
     fuzz) pkgs+=(clang-14 libclang-rt-14-dev) ;;
     opencv) pkgs+=(libopencv-dev) ;;
     *) echo "install-deps.sh: unknown group '$g'" >&2; exit 2 ;;
@@ -28,12 +35,46 @@ missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
 done
-[ ${#missing[@]} -eq 0 ] && exit 0
-if [ "$(id -u)" -ne 0 ]; then
-  echo "fastcorner needs: sudo apt-get update && sudo apt-get install -y ${missing[*]}" >&2
-  exit 1
+if [ ${#missing[@]} -gt 0 ]; then
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "fastcorner needs: sudo apt-get update && sudo apt-get install -y ${missing[*]}" >&2
+    exit 1
+  fi
+  echo "installing: ${missing[*]}" >&2
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
-echo "installing: ${missing[*]}" >&2
-export DEBIAN_FRONTEND=noninteractive
-apt-get update -qq
-apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+[ "$cross_bench" -eq 1 ] || exit 0
+
+# Google Benchmark for the ARM targets. `apt-get install libbenchmark-dev:arm64` would work
+# (at the host's libc6 version: libc6:arm64=$(dpkg-query -W -f='${Version}' libc6), otherwise
+# apt upgrades the host's libc6 to match), but it installs libc6:arm64 and libstdc++6:arm64
+# into /lib/aarch64-linux-gnu, which the cross glibc's loader searches first, so every
+# `qemu-aarch64 -L /usr/aarch64-linux-gnu` run on the machine would then mix the cross
+# loader with another build of libc. Unpacking the two packages into a separate tree leaves
+# the host and the cross sysroots as they were; the toolchain files take the tree through
+# -DCMAKE_FIND_ROOT_PATH=<tree> (scripts/cross-bench.sh).
+gbench_root=${FASTCORNER_CROSS_GBENCH_ROOT:-/opt/fastcorner-cross-gbench}
+for arch in arm64 armhf; do
+  case "$arch" in arm64) triple=aarch64-linux-gnu ;; armhf) triple=arm-linux-gnueabihf ;; esac
+  tree=$gbench_root/$triple
+  [ -f "$tree/.fastcorner-gbench" ] && continue
+  if ! dpkg --print-foreign-architectures | grep -qx "$arch" \
+     || ! apt-cache show "libbenchmark-dev:$arch" >/dev/null 2>&1; then
+    if [ "$(id -u)" -ne 0 ]; then
+      echo "fastcorner needs: sudo dpkg --add-architecture $arch && sudo apt-get update" >&2
+      exit 1
+    fi
+    dpkg --add-architecture "$arch"
+    apt-get update -qq
+  fi
+  tmp=$(mktemp -d)
+  [ "$(id -u)" -ne 0 ] || chown _apt "$tmp" 2>/dev/null || true  # as root apt downloads as _apt
+  (cd "$tmp" && apt-get download -qq "libbenchmark-dev:$arch" "libbenchmark1debian:$arch")
+  mkdir -p "$tree"
+  for deb in "$tmp"/*.deb; do dpkg-deb -x "$deb" "$tree"; done
+  dpkg-deb -f "$tmp"/libbenchmark-dev_*.deb Version >"$tree/.fastcorner-gbench"
+  rm -rf "$tmp"
+  echo "install-deps.sh: Google Benchmark $(cat "$tree/.fastcorner-gbench") for $arch in $tree" >&2
+done
