@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# ARM cross builds under qemu-user: the whole suite on aarch64, the ARM kernels' suites and
-# the 32-bit-sensitive tests on armv7 with NEON, and the same armv7 binaries on an emulated
-# CPU without NEON (scalar must pass, NEON reported unsupported).
+# ARM cross builds under qemu-user: the whole suite on aarch64 and on armv7 with NEON, and
+# the same armv7 binaries on an emulated CPU without NEON (scalar must pass, NEON reported
+# unsupported).
 #
 # Budget: emulation is ~10x slower than native, so the suite runs with
 # FASTCORNER_TEST_SCALE=0.05 (500 random images per pattern and kernel instead of 10,000;
@@ -26,10 +26,8 @@ full_neon() {
 scripts/cross-test.sh aarch64 build-cross-aarch64
 full_neon qemu-aarch64 aarch64-linux-gnu build-cross-aarch64
 echo "== 40-cross: aarch64 done ($(( $(date +%s) - start )) s)"
-# armv7 runs the kernels' own suites for the ARM kernels and scalar, and every test that
-# exercises 32-bit arithmetic (sizes, strides, files); aarch64 above ran all of it (CI time).
-CROSS_CTEST_ARGS="-R (neon|scalar|reference|hwy|Validation|Output|ImageIo|Cli|c_api|orcing|Tree)" \
-  scripts/cross-test.sh armv7 build-cross-armv7
+# armv7: the whole suite too (the x86 kernels' cases skip at once).
+scripts/cross-test.sh armv7 build-cross-armv7
 full_neon qemu-arm arm-linux-gnueabihf build-cross-armv7
 echo "== 40-cross: armv7 done ($(( $(date +%s) - start )) s)"
 # On the CPU without NEON the kernels that must run are scalar and reference; the NEON ones
