@@ -1,21 +1,42 @@
 // The ARM NEON kernel (aarch64, and armv7 built with -mfpu=neon): 16 centre pixels per
 // register, every pattern.
 //
-// Per block of 16 pixels, first the cardinal pre-test on ring pixels 0, N/4, N/2 and 3N/4:
-// an arc of n > N/2 contiguous pixels holds one pixel of each opposite pair, and for 12_16
-// three of the four, so a block where no lane passes is written as zeros at once. Blocks that
-// survive get the dense strength per polarity that has a passing lane: the saturating
-// differences d[k] (bright: ring - p, dark: p - ring), which are 0 for a ring pixel on the
-// wrong side and so zero every arc through it; the minimum over every arc by doubling (runs
-// of 2, 4, 8, then two overlapping runs cover n, since a min does not mind overlap); and the
-// maximum over the arcs. Saturating arithmetic makes every comparison exact in 8 bits.
+// The structure is the hand-written x86 kernels' (src/x86/segment_test_blocks.inl): three
+// stages over lists of blocks, with no branch per block on the pixels. Per chunk of blocks
+// of a row:
+//   1. the cardinal pre-test on ring pixels 0, N/4, N/2, 3N/4: an arc of n > N/2 contiguous
+//      pixels holds one pixel of each opposite pair, and for 12_16 three of the four; every
+//      block's index is written to the candidate list, the count advanced by the result;
+//   2. on the candidates, the opposite-pairs test per polarity: N/2 contiguous ring pixels
+//      hold one of each pair (k, k + N/2), and an arc of n > N/2 both ends of one pair; it
+//      fills a bright list and a dark list the same way;
+//   3. the exact strength of each polarity on its list. Bright stores, dark keeps the max;
+//      the row was zeroed first, so a block no list holds stays 0.
+// Stages 1 and 2 threshold after min/max reductions of the raw ring bytes (saturating
+// arithmetic is monotone): "key > p + t" is vqsubq_u8(key, vqaddq_u8(p, t)) != 0.
+//
+// Stage 3 is this kernel's own arc reduction: the saturating differences d[k] (bright:
+// ring - p, dark: p - ring), which are 0 for a ring pixel on the wrong side and so zero
+// every arc through it; the minimum over every arc by doubling (runs of 2, 4, 8, then two
+// overlapping runs cover n, since a min does not mind overlap); the maximum over the arcs;
+// and the strength kept where it is > t. Saturating arithmetic makes every comparison exact
+// in 8 bits.
+//
+// Ring pixels are addressed as row pointer + x + dx with compile-time (dx, dy): the seven
+// (five, three) row pointers stay in registers, and armv7's NEON loads take no immediate
+// offset, so sixteen run-time offsets would not.
 //
 // Reads stay inside the view: a block's ring reaches `radius` pixels either side, the last
 // block of a row is shifted back to end exactly at width - radius, and rows with fewer than
 // 16 tested pixels go through a scalar loop.
 #include <arm_neon.h>
 
+#include <cstddef>
+#include <cstdint>
+
 #include "../../dispatch/kernels.hpp"
+
+#define FASTCORNER_NEON_INLINE inline __attribute__((always_inline))
 
 namespace fastcorner {
 namespace neon {
@@ -23,29 +44,99 @@ namespace {
 
 constexpr int kLanes = 16;
 
-// Is any lane of a comparison mask set? (vmaxvq_u8 exists only in A64.)
-inline bool any_lane(uint8x16_t mask) {
+// Is any lane non-zero? (vmaxvq_u8 exists only in A64.)
+FASTCORNER_NEON_INLINE bool any_lane(uint8x16_t v) {
 #if defined(__aarch64__)
-  return vmaxvq_u8(mask) != 0;
+  return vmaxvq_u8(v) != 0;
 #else
-  const uint8x8_t folded = vorr_u8(vget_low_u8(mask), vget_high_u8(mask));
+  const uint8x8_t folded = vorr_u8(vget_low_u8(v), vget_high_u8(v));
   return vget_lane_u64(vreinterpret_u64_u8(folded), 0) != 0;
 #endif
 }
 
-// The cardinal pre-test for one polarity; c[i] flags "ring pixel i*N/4 is beyond t".
-template <bool kThreeOfFour>
-inline uint8x16_t cardinal_pass(const uint8x16_t* c) {
-  if (kThreeOfFour)  // at least three of the four
-    return vorrq_u8(vandq_u8(vandq_u8(c[0], c[1]), vorrq_u8(c[2], c[3])),
-                    vandq_u8(vandq_u8(c[2], c[3]), vorrq_u8(c[0], c[1])));
-  // one of (0, N/2) and one of (N/4, 3N/4)
-  return vandq_u8(vorrq_u8(c[0], c[2]), vorrq_u8(c[1], c[3]));
+// The circles of docs/SPEC.md section 2, ring order k = 0 .. N-1, as compile-time (dx, dy).
+template <int N>
+struct Circle;
+template <>
+struct Circle<16> {
+  static constexpr int kRadius = 3;
+  static constexpr signed char dx[16] = {0, 1, 2, 3, 3, 3, 2, 1, 0, -1, -2, -3, -3, -3, -2, -1};
+  static constexpr signed char dy[16] = {3, 3, 2, 1, 0, -1, -2, -3, -3, -3, -2, -1, 0, 1, 2, 3};
+};
+template <>
+struct Circle<12> {
+  static constexpr int kRadius = 2;
+  static constexpr signed char dx[12] = {0, 1, 2, 2, 2, 1, 0, -1, -2, -2, -2, -1};
+  static constexpr signed char dy[12] = {2, 2, 1, 0, -1, -2, -2, -2, -1, 0, 1, 2};
+};
+template <>
+struct Circle<8> {
+  static constexpr int kRadius = 1;
+  static constexpr signed char dx[8] = {0, 1, 1, 1, 0, -1, -1, -1};
+  static constexpr signed char dy[8] = {1, 1, 0, -1, -1, -1, 0, 1};
+};
+
+// Pointers to the rows y - R .. y + R of the image around the centre row y.
+template <int N>
+struct RowWindow {
+  const std::uint8_t* row[2 * Circle<N>::kRadius + 1];
+  FASTCORNER_NEON_INLINE uint8x16_t centre(int x) const {
+    return vld1q_u8(row[Circle<N>::kRadius] + x);
+  }
+  // Ring pixel k of the 16 centres starting at x (k folds to a constant).
+  FASTCORNER_NEON_INLINE uint8x16_t ring(int k, int x) const {
+    return vld1q_u8(row[Circle<N>::dy[k] + Circle<N>::kRadius] + x + Circle<N>::dx[k]);
+  }
+};
+
+// Stage 1, the cardinal pre-test of the block at x: "one of each opposite pair brighter" is
+// min(max(x0, x2), max(x1, x3)) > p + t; for 12_16, "three of four" is the second smallest
+// of the four > p + t; dark is the dual. True when any lane may be a corner of either
+// polarity.
+template <int N, int kArc>
+FASTCORNER_NEON_INLINE bool cardinal_test(const RowWindow<N>& w, int x, uint8x16_t t) {
+  constexpr int q = N / 4;
+  const uint8x16_t p = w.centre(x);
+  const uint8x16_t a = w.ring(0, x), b = w.ring(q, x);
+  const uint8x16_t c = w.ring(2 * q, x), d = w.ring(3 * q, x);
+  uint8x16_t bright_key, dark_key;  // a lane passes iff key > p + t (key < p - t)
+  if (kArc >= 3 * q) {  // both of one opposite pair and one of the other
+    bright_key = vmaxq_u8(vminq_u8(vminq_u8(a, c), vmaxq_u8(b, d)),
+                          vminq_u8(vminq_u8(b, d), vmaxq_u8(a, c)));
+    dark_key = vminq_u8(vmaxq_u8(vmaxq_u8(a, c), vminq_u8(b, d)),
+                        vmaxq_u8(vmaxq_u8(b, d), vminq_u8(a, c)));
+  } else {  // one of each opposite pair
+    bright_key = vminq_u8(vmaxq_u8(a, c), vmaxq_u8(b, d));
+    dark_key = vmaxq_u8(vminq_u8(a, c), vminq_u8(b, d));
+  }
+  return any_lane(vmaxq_u8(vqsubq_u8(bright_key, vqaddq_u8(p, t)),
+                           vqsubq_u8(vqsubq_u8(p, t), dark_key)));
+}
+
+// Stage 2, on the blocks stage 1 let through, per polarity: a bright corner needs
+// min over k of max(x_k, x_k+N/2) > p + t (each opposite pair has a bright pixel) and
+// max over k of min(x_k, x_k+N/2) > p + t (some pair is all bright); dark is the dual.
+template <int N, int kArc>
+FASTCORNER_NEON_INLINE void opposite_pairs_test(const RowWindow<N>& w, int x, uint8x16_t t,
+                                                bool& bright, bool& dark) {
+  constexpr int H = N / 2;
+  const uint8x16_t p = w.centre(x);
+  uint8x16_t lo = w.ring(0, x), hi = w.ring(H, x);
+  uint8x16_t min_p = vmaxq_u8(lo, hi), max_q = vminq_u8(lo, hi);
+#pragma GCC unroll 8
+  for (int k = 1; k < H; ++k) {
+    lo = w.ring(k, x);
+    hi = w.ring(k + H, x);
+    min_p = vminq_u8(min_p, vmaxq_u8(lo, hi));
+    max_q = vmaxq_u8(max_q, vminq_u8(lo, hi));
+  }
+  bright = any_lane(vqsubq_u8(vminq_u8(min_p, max_q), vqaddq_u8(p, t)));
+  dark = any_lane(vqsubq_u8(vqsubq_u8(p, t), vmaxq_u8(min_p, max_q)));
 }
 
 // Max over the N arcs of kArc contiguous ring pixels of the min of diff[] along the arc.
 template <int N, int kArc>
-inline uint8x16_t best_arc_min(const uint8x16_t* diff) {
+FASTCORNER_NEON_INLINE uint8x16_t best_arc_min(const uint8x16_t* diff) {
   static_assert(kArc > 4 && kArc <= 16, "runs of 4 or 8 cover the arc in two halves");
   uint8x16_t run2[N], run4[N];
   for (int k = 0; k < N; ++k) run2[k] = vminq_u8(diff[k], diff[(k + 1) % N]);
@@ -63,38 +154,70 @@ inline uint8x16_t best_arc_min(const uint8x16_t* diff) {
   return best;
 }
 
-// Strength of the 16 pixels centred at c[0..15], written to out[0..15].
-template <int N, int kArc>
-inline void classify_block(const std::uint8_t* c, const std::ptrdiff_t* offset, uint8x16_t t,
-                           std::uint8_t* out) {
-  constexpr bool kThreeOfFour = kArc >= 3 * (N / 4);
-  const uint8x16_t p = vld1q_u8(c);
-  uint8x16_t bright4[4], dark4[4];
-  for (int i = 0; i < 4; ++i) {
-    const uint8x16_t v = vld1q_u8(c + offset[i * (N / 4)]);
-    bright4[i] = vcgtq_u8(vqsubq_u8(v, p), t);
-    dark4[i] = vcgtq_u8(vqsubq_u8(p, v), t);
-  }
-  const uint8x16_t bright_pass = cardinal_pass<kThreeOfFour>(bright4);
-  const uint8x16_t dark_pass = cardinal_pass<kThreeOfFour>(dark4);
-  if (!any_lane(vorrq_u8(bright_pass, dark_pass))) {
-    vst1q_u8(out, vdupq_n_u8(0));
-    return;
-  }
-  // A polarity with no passing lane has strength <= t in every lane: it cannot change the
-  // masked result below, so it is skipped. Each polarity reloads the ring (L1 hits) rather
-  // than keeping 16 ring registers live: armv7 has only 16 q registers.
+// Stage 3, the exact strength of one polarity for the block at x, kept where it is > t.
+// Bright stores it; dark, run after bright on the same row, keeps the larger of the two.
+template <int N, int kArc, bool kBright>
+FASTCORNER_NEON_INLINE void polarity_block(const RowWindow<N>& w, int x, uint8x16_t t,
+                                           std::uint8_t* out) {
+  const uint8x16_t p = w.centre(x);
   uint8x16_t diff[N];
-  uint8x16_t strength = vdupq_n_u8(0);
-  if (any_lane(bright_pass)) {
-    for (int k = 0; k < N; ++k) diff[k] = vqsubq_u8(vld1q_u8(c + offset[k]), p);
-    strength = best_arc_min<N, kArc>(diff);
+#pragma GCC unroll 16
+  for (int k = 0; k < N; ++k)
+    diff[k] = kBright ? vqsubq_u8(w.ring(k, x), p) : vqsubq_u8(p, w.ring(k, x));
+  const uint8x16_t best = best_arc_min<N, kArc>(diff);
+  const uint8x16_t strength = vandq_u8(best, vcgtq_u8(best, t));
+  vst1q_u8(out, kBright ? strength : vmaxq_u8(strength, vld1q_u8(out)));
+}
+
+// One row, in passes over chunks of blocks, so that no branch depends on the pixels: each
+// stage writes every block's index to the next stage's list and advances the count by its
+// result. Which blocks pass follows no pattern a branch predictor could learn. The row is
+// zeroed first; blocks no stage-3 list holds stay 0. Blocks are at x_begin, x_begin + 16,
+// ..., and the last one is shifted back to end exactly at x_end; overlapping blocks write
+// identical values, so the order of their stores does not matter.
+constexpr int kChunkBlocks = 128;
+
+template <int N, int kArc>
+FASTCORNER_NEON_INLINE void classify_row(const RowWindow<N>& w, int x_begin, int x_end,
+                                         uint8x16_t t, std::uint8_t* out) {
+  const int last = x_end - kLanes;  // x_end - x_begin >= kLanes
+  const uint8x16_t zero = vdupq_n_u8(0);
+  for (int x = x_begin; x < last; x += kLanes) vst1q_u8(out + x, zero);
+  vst1q_u8(out + last, zero);
+  int candidate_at[kChunkBlocks + 1], bright_at[kChunkBlocks + 1], dark_at[kChunkBlocks + 1];
+  for (int chunk = x_begin;; chunk += kChunkBlocks * kLanes) {
+    // Stage 1 over the chunk's whole blocks, then the shifted last block in the final chunk.
+    const bool final_chunk = last - chunk <= kChunkBlocks * kLanes;
+    const int chunk_end = final_chunk ? last : chunk + kChunkBlocks * kLanes;
+    int candidates = 0;
+    for (int x = chunk; x < chunk_end; x += kLanes) {
+      const bool pass = cardinal_test<N, kArc>(w, x, t);
+      candidate_at[candidates] = x;
+      candidates += pass;
+    }
+    if (final_chunk) {
+      const bool pass = cardinal_test<N, kArc>(w, last, t);
+      candidate_at[candidates] = last;
+      candidates += pass;
+    }
+    // Stage 2 on the candidates.
+    int brights = 0, darks = 0;
+    for (int i = 0; i < candidates; ++i) {
+      const int at = candidate_at[i];
+      bool bright, dark;
+      opposite_pairs_test<N, kArc>(w, at, t, bright, dark);
+      bright_at[brights] = at;
+      dark_at[darks] = at;
+      brights += bright;
+      darks += dark;
+    }
+    // Stage 3, each polarity on its list.
+    for (int i = 0; i < brights; ++i)
+      polarity_block<N, kArc, true>(w, bright_at[i], t, out + bright_at[i]);
+    for (int i = 0; i < darks; ++i)
+      polarity_block<N, kArc, false>(w, dark_at[i], t, out + dark_at[i]);
+    if (final_chunk) break;
   }
-  if (any_lane(dark_pass)) {
-    for (int k = 0; k < N; ++k) diff[k] = vqsubq_u8(p, vld1q_u8(c + offset[k]));
-    strength = vmaxq_u8(strength, best_arc_min<N, kArc>(diff));
-  }
-  vst1q_u8(out, vandq_u8(strength, vcgtq_u8(strength, t)));
 }
 
 // One pixel, by the definition; for rows with fewer tested pixels than one register.
@@ -133,21 +256,22 @@ void classify_narrow(const detail::BandJob& job) {
 
 template <int N, int kArc>
 void classify_rows(const detail::BandJob& job) {
-  const int x_begin = job.radius;
-  const int x_last = job.width - job.radius - kLanes;  // start of the last, shifted block
-  if (x_last < x_begin) {
+  constexpr int R = Circle<N>::kRadius;
+  const int x_begin = R, x_end = job.width - R;
+  if (x_end - x_begin < kLanes) {
     classify_narrow(job);
     return;
   }
-  std::ptrdiff_t offset[N];
-  for (int k = 0; k < N; ++k) offset[k] = job.ring_offset[k];
   const uint8x16_t t = vdupq_n_u8(static_cast<std::uint8_t>(job.t_strict));
-  for (int y = job.y_begin; y < job.y_end; ++y) {
-    const std::uint8_t* row = job.image + y * job.stride;
-    std::uint8_t* out = job.strength + (y - job.y_begin) * job.strength_stride;
-    int x = x_begin;
-    for (; x < x_last; x += kLanes) classify_block<N, kArc>(row + x, offset, t, out + x);
-    classify_block<N, kArc>(row + x_last, offset, t, out + x_last);
+  // Locals: the byte stores could alias the job, whose fields would then be reloaded.
+  const std::uint8_t* const image = job.image;
+  const std::ptrdiff_t stride = job.stride, out_stride = job.strength_stride;
+  std::uint8_t* const strength = job.strength;
+  const int y_begin = job.y_begin, y_end = job.y_end;
+  for (int y = y_begin; y < y_end; ++y) {
+    RowWindow<N> w;
+    for (int dy = -R; dy <= R; ++dy) w.row[dy + R] = image + (y + dy) * stride;
+    classify_row<N, kArc>(w, x_begin, x_end, t, strength + (y - y_begin) * out_stride);
   }
 }
 
@@ -167,3 +291,5 @@ void classify_band(const detail::BandJob& job) {
 
 }  // namespace neon
 }  // namespace fastcorner
+
+#undef FASTCORNER_NEON_INLINE
