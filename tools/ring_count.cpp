@@ -103,7 +103,7 @@ int main(int argc, char** argv) {
             const int p = g.at(x, y);
             int st[16];
             for (int k = 0; k < n_ring; ++k) {
-              const int v = g.at(x + shape.offsets[k][0], y + shape.offsets[k][1]);
+              const int v = g.at(x + shape.dx[k], y + shape.dy[k]);
               st[k] = v > p + t ? 1 : v < p - t ? 2 : 0;
             }
             bool survives = false;

@@ -84,7 +84,7 @@ int main(int argc, char** argv) {
             const int p = g.at(x, y);
             unsigned bright = 0, dark = 0;
             for (int k = 0; k < n_ring; ++k) {
-              const int v = g.at(x + shape.offsets[k][0], y + shape.offsets[k][1]);
+              const int v = g.at(x + shape.dx[k], y + shape.dy[k]);
               bright |= static_cast<unsigned>(v > p + t) << k;
               dark |= static_cast<unsigned>(v < p - t) << k;
             }

@@ -15,6 +15,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "circles.hpp"
+
 namespace fastcorner {
 namespace detail {
 

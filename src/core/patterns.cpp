@@ -4,17 +4,10 @@ namespace fastcorner {
 namespace detail {
 namespace {
 
-const signed char kCircle16[16][2] = {{0, 3},  {1, 3},   {2, 2},   {3, 1},   {3, 0},  {3, -1},
-                                      {2, -2}, {1, -3},  {0, -3},  {-1, -3}, {-2, -2}, {-3, -1},
-                                      {-3, 0}, {-3, 1},  {-2, 2},  {-1, 3}};
-const signed char kCircle12[12][2] = {{0, 2},  {1, 2},   {2, 1},  {2, 0},  {2, -1}, {1, -2},
-                                      {0, -2}, {-1, -2}, {-2, -1}, {-2, 0}, {-2, 1}, {-1, 2}};
-const signed char kCircle8[8][2] = {{0, 1},  {1, 1},   {1, 0},  {1, -1},
-                                    {0, -1}, {-1, -1}, {-1, 0}, {-1, 1}};
-
 const PatternShape kShapes[] = {
-    {16, 9, 3, kCircle16},  {16, 10, 3, kCircle16}, {16, 11, 3, kCircle16},
-    {16, 12, 3, kCircle16}, {12, 7, 2, kCircle12},  {8, 5, 1, kCircle8},
+    {16, 9, 3, Circle<16>::dx, Circle<16>::dy},  {16, 10, 3, Circle<16>::dx, Circle<16>::dy},
+    {16, 11, 3, Circle<16>::dx, Circle<16>::dy}, {16, 12, 3, Circle<16>::dx, Circle<16>::dy},
+    {12, 7, 2, Circle<12>::dx, Circle<12>::dy},  {8, 5, 1, Circle<8>::dx, Circle<8>::dy},
 };
 
 }  // namespace
@@ -34,9 +27,9 @@ void set_job_geometry(Pattern p, std::ptrdiff_t stride, BandJob& job) noexcept {
   job.pattern = static_cast<int>(p);
   for (int k = 0; k < kMaxRing; ++k) {
     const int i = k < s.ring_size ? k : 0;
-    job.ring_dx[k] = s.offsets[i][0];
-    job.ring_dy[k] = s.offsets[i][1];
-    job.ring_offset[k] = s.offsets[i][1] * stride + s.offsets[i][0];
+    job.ring_dx[k] = s.dx[i];
+    job.ring_dy[k] = s.dy[i];
+    job.ring_offset[k] = s.dy[i] * stride + s.dx[i];
   }
 }
 

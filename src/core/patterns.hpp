@@ -1,4 +1,4 @@
-// The circles and patterns of docs/SPEC.md section 2.
+// The patterns of docs/SPEC.md section 2 (the circles' tables: circles.hpp).
 #ifndef FASTCORNER_SRC_CORE_PATTERNS_HPP
 #define FASTCORNER_SRC_CORE_PATTERNS_HPP
 
@@ -14,7 +14,8 @@ struct PatternShape {
   int ring_size;  // N
   int arc;        // n
   int radius;
-  const signed char (*offsets)[2];  // (dx, dy) per ring index
+  const signed char* dx;  // per ring index: Circle<ring_size>::dx
+  const signed char* dy;
 };
 
 bool valid_pattern(Pattern p) noexcept;

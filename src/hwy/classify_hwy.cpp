@@ -37,27 +37,8 @@ namespace hn = hwy::HWY_NAMESPACE;
 using D = hn::ScalableTag<std::uint8_t>;
 using V = decltype(hn::Zero(D()));
 
-// The circles of docs/SPEC.md section 2 in ring order, as compile-time (dx, dy).
-template <int N>
-struct Circle;
-template <>
-struct Circle<16> {
-  static constexpr int kRadius = 3;
-  static constexpr signed char dx[16] = {0, 1, 2, 3, 3, 3, 2, 1, 0, -1, -2, -3, -3, -3, -2, -1};
-  static constexpr signed char dy[16] = {3, 3, 2, 1, 0, -1, -2, -3, -3, -3, -2, -1, 0, 1, 2, 3};
-};
-template <>
-struct Circle<12> {
-  static constexpr int kRadius = 2;
-  static constexpr signed char dx[12] = {0, 1, 2, 2, 2, 1, 0, -1, -2, -2, -2, -1};
-  static constexpr signed char dy[12] = {2, 2, 1, 0, -1, -2, -2, -2, -1, 0, 1, 2};
-};
-template <>
-struct Circle<8> {
-  static constexpr int kRadius = 1;
-  static constexpr signed char dx[8] = {0, 1, 1, 1, 0, -1, -1, -1};
-  static constexpr signed char dy[8] = {1, 1, 0, -1, -1, -1, 0, 1};
-};
+// The circles (src/core/circles.hpp): ring pixel k is (x + dx[k], y + dy[k]).
+using detail::Circle;
 
 // The rows y - R .. y + R around the centre row y.
 template <int N>

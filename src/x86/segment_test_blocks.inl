@@ -25,25 +25,8 @@
 // Tails: the last block of a row is shifted back to end exactly at width - radius, so no
 // load leaves the view; rows narrower than one block go pixel by pixel.
 
-// The circles of docs/SPEC.md section 2, ring order k = 0 .. N-1, as compile-time (dx, dy):
-// every ring load is then [row pointer + x + dx] with the seven (five, three) row pointers
-// in registers, instead of sixteen run-time offsets that do not fit in the registers.
-template <int N> struct Circle;
-template <> struct Circle<16> {
-  enum { kRadius = 3 };
-  static constexpr signed char dx[16] = {0, 1, 2, 3, 3, 3, 2, 1, 0, -1, -2, -3, -3, -3, -2, -1};
-  static constexpr signed char dy[16] = {3, 3, 2, 1, 0, -1, -2, -3, -3, -3, -2, -1, 0, 1, 2, 3};
-};
-template <> struct Circle<12> {
-  enum { kRadius = 2 };
-  static constexpr signed char dx[12] = {0, 1, 2, 2, 2, 1, 0, -1, -2, -2, -2, -1};
-  static constexpr signed char dy[12] = {2, 2, 1, 0, -1, -2, -2, -2, -1, 0, 1, 2};
-};
-template <> struct Circle<8> {
-  enum { kRadius = 1 };
-  static constexpr signed char dx[8] = {0, 1, 1, 1, 0, -1, -1, -1};
-  static constexpr signed char dy[8] = {1, 1, 0, -1, -1, -1, 0, 1};
-};
+// The circles (src/core/circles.hpp): ring pixel k is (x + dx[k], y + dy[k]).
+using detail::Circle;
 
 // Pointers to the rows y - R .. y + R of the image around the centre row y.
 template <int N>
