@@ -4,11 +4,14 @@ namespace fastcorner {
 namespace detail {
 namespace {
 
-const PatternShape kShapes[] = {
-    {16, 9, 3, Circle<16>::dx, Circle<16>::dy},  {16, 10, 3, Circle<16>::dx, Circle<16>::dy},
-    {16, 11, 3, Circle<16>::dx, Circle<16>::dy}, {16, 12, 3, Circle<16>::dx, Circle<16>::dy},
-    {12, 7, 2, Circle<12>::dx, Circle<12>::dy},  {8, 5, 1, Circle<8>::dx, Circle<8>::dy},
-};
+// A pattern's ring size, radius and offsets are those of its circle; only the arc differs.
+template <int N>
+constexpr PatternShape shape(int arc) {
+  return {N, arc, Circle<N>::kRadius, Circle<N>::dx, Circle<N>::dy};
+}
+
+const PatternShape kShapes[] = {shape<16>(9), shape<16>(10), shape<16>(11),
+                                shape<16>(12), shape<12>(7),  shape<8>(5)};
 
 }  // namespace
 

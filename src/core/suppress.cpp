@@ -134,7 +134,7 @@ int suppress_strict_threshold_baseline(const std::uint8_t* up, const std::uint8_
 int suppress_span(const SuppressRows& rows, const SuppressRule& rule, int x_begin, int x_end,
                   std::int32_t* xs, std::int32_t* scores) noexcept {
   if (rule.score == Score::threshold && rule.nms == Nms::strict) {
-    static const SuppressStrictFn isa = strict_suppressor();  // once, thread-safe
+    const SuppressStrictFn isa = strict_suppressor();  // chosen once, by the dispatcher
     if (isa != nullptr)
       return isa(rows.strength[0], rows.strength[1], rows.strength[2], rule.offset, x_begin,
                  x_end, xs, scores);
