@@ -24,10 +24,14 @@ namespace {
 // measured optimum (docs/threads.md).
 constexpr long long kMinPixelsPerThread = 128 * 1024;
 std::atomic<long long> min_pixels_per_thread{kMinPixelsPerThread};
-// Bands per thread: enough for the threads to even out their loads, few enough that the
-// halo rows every band classifies twice (two per band with NMS) stay negligible.
-constexpr int kBandsPerThread = 4;
+// Guided bands: each band takes 1 / (kGuidedShare x threads) of the rows not yet given out,
+// but at least kMinBandRows. Big bands first keep the count (and the two halo rows every
+// band classifies again for its NMS) low; the small ones at the end let the threads finish
+// together, where equal bands left one thread idle for half a band on average.
+constexpr int kGuidedShare = 2;
 constexpr int kMinBandRows = 16;
+// Fewer rows than this per thread and a frame runs on fewer threads.
+constexpr int kMinRowsPerThread = 64;
 constexpr int kMaxThreads = 256;
 
 struct FrameJob {
@@ -39,23 +43,33 @@ struct FrameJob {
   std::atomic<int> next_band{0};
 };
 
-int band_begin(int band, int bands, int height) {
-  return static_cast<int>(static_cast<long long>(band) * height / bands);
+// Fills bounds with the first rows of the guided bands of [0, height) and a final `height`;
+// returns the number of bands. Depends only on height and participants, so the output order
+// (band by band) never depends on the threads.
+int plan_bands(int height, int participants, std::vector<int>& bounds) {
+  bounds.clear();
+  int y = 0;
+  do {
+    bounds.push_back(y);
+    const int share = (height - y) / (kGuidedShare * participants);
+    y += std::min(height - y, std::max(share, kMinBandRows));
+  } while (y < height);
+  bounds.push_back(height);
+  return static_cast<int>(bounds.size()) - 1;
 }
 
 void run_bands(void* context, int participant) {
   FrameJob& job = *static_cast<FrameJob*>(context);
   Workspace& ws = participant == 0 ? *job.caller_workspace
                                    : job.state->helper_workspaces[participant - 1];
-  const int h = job.image->height;
   for (;;) {
     const int band = job.next_band.fetch_add(1, std::memory_order_relaxed);
     if (band >= job.bands) return;
     std::vector<Keypoint>& points = job.state->band_points[band];
     points.clear();
     job.state->band_results[band] =
-        detect_rows_vector(ws, *job.image, *job.options, band_begin(band, job.bands, h),
-                           band_begin(band + 1, job.bands, h), points);
+        detect_rows_vector(ws, *job.image, *job.options, job.state->band_bounds[band],
+                           job.state->band_bounds[band + 1], points);
   }
 }
 
@@ -83,7 +97,7 @@ int plan_participants(const ImageView& image, const Options& options) noexcept {
   if (min_pixels == 0) return std::min(threads, kMaxThreads);  // tests: threads on any size
   const long long pixels = static_cast<long long>(image.width) * image.height;
   const long long by_size = pixels / min_pixels;
-  const long long by_rows = image.height / (kBandsPerThread * kMinBandRows);
+  const long long by_rows = image.height / kMinRowsPerThread;
   const long long most = std::min({by_size, by_rows, static_cast<long long>(kMaxThreads)});
   return most <= 1 ? 1 : static_cast<int>(std::min<long long>(threads, most));
 }
@@ -114,7 +128,7 @@ Result detect_parallel(ParallelState& state, Workspace& caller_workspace,
 
   // If the system refuses some threads, run with those it gave (same output).
   participants = std::min(participants, 1 + state.pool.ensure_helpers(participants - 1));
-  const int bands = participants * kBandsPerThread;
+  const int bands = plan_bands(image.height, participants, state.band_bounds);
   if (static_cast<int>(state.helper_workspaces.size()) < participants - 1)
     state.helper_workspaces.resize(participants - 1);
   if (static_cast<int>(state.band_points.size()) < bands) {

@@ -24,6 +24,7 @@ struct ParallelState {
   std::vector<Workspace> helper_workspaces;      // participant p >= 1 uses [p - 1]
   std::vector<std::vector<Keypoint>> band_points;  // one list per band, kept between frames
   std::vector<Result> band_results;
+  std::vector<int> band_bounds;  // band b is rows [band_bounds[b], band_bounds[b + 1])
 };
 
 // How many threads a frame should use for options.threads (0 = one per core), counting the
