@@ -16,17 +16,19 @@ inline __m256i load(const std::uint8_t* p) {
   return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
 }
 
-// Survivors among [x, x + 32): bit i for x + i.
+// Survivors among [x, x + 32): bit i for x + i. score > subs(r, offset) for the largest
+// neighbour strength r holds iff strength > max(r, offset) (both sides saturate at offset),
+// so the scores themselves are never formed.
 inline unsigned keep_32(const std::uint8_t* up, const std::uint8_t* cur, const std::uint8_t* down,
                         int x, __m256i offset) {
   const __m256i above = _mm256_max_epu8(_mm256_max_epu8(load(up + x - 1), load(up + x)), load(up + x + 1));
   const __m256i below =
       _mm256_max_epu8(_mm256_max_epu8(load(down + x - 1), load(down + x)), load(down + x + 1));
-  const __m256i beside = _mm256_max_epu8(load(cur + x - 1), load(cur + x + 1));
-  const __m256i rival = _mm256_subs_epu8(_mm256_max_epu8(_mm256_max_epu8(above, below), beside), offset);
-  const __m256i score = _mm256_subs_epu8(load(cur + x), offset);
-  // score > rival iff score - rival (saturating) is non-zero
-  const __m256i not_greater = _mm256_cmpeq_epi8(_mm256_subs_epu8(score, rival), _mm256_setzero_si256());
+  const __m256i beside = _mm256_max_epu8(_mm256_max_epu8(load(cur + x - 1), load(cur + x + 1)), offset);
+  const __m256i rival = _mm256_max_epu8(_mm256_max_epu8(above, below), beside);
+  // strength > rival iff strength - rival (saturating) is non-zero
+  const __m256i not_greater =
+      _mm256_cmpeq_epi8(_mm256_subs_epu8(load(cur + x), rival), _mm256_setzero_si256());
   return ~static_cast<unsigned>(_mm256_movemask_epi8(not_greater));
 }
 

@@ -16,6 +16,7 @@ struct Avx512Ops {
   static V subs(V a, V b) { return _mm512_subs_epu8(a, b); }
   static V min(V a, V b) { return _mm512_min_epu8(a, b); }
   static V max(V a, V b) { return _mm512_max_epu8(a, b); }
+  static V bit_or(V a, V b) { return _mm512_or_si512(a, b); }
   static bool any(V v) { return _mm512_test_epi8_mask(v, v) != 0; }
   static V keep_nonzero(V m, V v) { return _mm512_maskz_mov_epi8(_mm512_test_epi8_mask(m, m), v); }
 };

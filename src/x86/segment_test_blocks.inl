@@ -122,7 +122,8 @@ __attribute__((always_inline)) inline typename O::V cardinal_candidates(const Ro
     bright_key = O::min(O::max(a, c), O::max(b, d));
     dark_key = O::max(O::min(a, c), O::min(b, d));
   }
-  return O::max(O::subs(bright_key, O::adds(p, tv)), O::subs(O::subs(p, tv), dark_key));
+  // An OR, not a max: only "non-zero" matters, and logic issues on more ports than max.
+  return O::bit_or(O::subs(bright_key, O::adds(p, tv)), O::subs(O::subs(p, tv), dark_key));
 }
 template <int N, int n>
 __attribute__((always_inline)) inline bool cardinal_test(const RowWindow<N>& w, int x,
