@@ -5,6 +5,8 @@
 // noexcept detector must turn that into "fewer threads", not into std::terminate.
 #include "thread_pool.hpp"
 
+#include <algorithm>
+
 namespace fastcorner {
 namespace detail {
 namespace {
@@ -24,7 +26,10 @@ bool spin_until(Done done, std::chrono::microseconds limit) {
   for (unsigned i = 1;; ++i) {
     if (done()) return true;
     cpu_relax();
-    if (i % 256 == 0 && std::chrono::steady_clock::now() - start > limit) return done();
+    if (i % 256 == 0) {
+      if (std::chrono::steady_clock::now() - start > limit) return done();
+      std::this_thread::yield();  // a thread that has work to do on this core goes first
+    }
   }
 }
 
@@ -65,6 +70,16 @@ void ThreadPool::run(int participants, Task task, void* context) noexcept {
     task(context, 0);
     return;
   }
+  // A steady stream of runs keeps the helpers spinning until the next one (see the header).
+  const auto now = std::chrono::steady_clock::now();
+  const auto interval = std::chrono::duration_cast<std::chrono::microseconds>(now - last_run_);
+  last_run_ = now;
+  // Only when every participant has a core: spinning helpers would take it from working ones.
+  static const int cores = static_cast<int>(std::thread::hardware_concurrency());
+  const auto spin = interval <= kMaxSpin && participants <= cores
+                        ? std::max(kSpin, interval * 5 / 4)
+                        : kSpin;
+  helper_spin_us_.store(spin.count(), std::memory_order_relaxed);
   {
     std::lock_guard<std::mutex> lock(mutex_);
     task_ = task;
@@ -92,16 +107,20 @@ void ThreadPool::helper_loop(int index, std::uint64_t seen_generation) {
     return stop_.load(std::memory_order_acquire) ||
            generation_.load(std::memory_order_acquire) != seen_generation;
   };
+  bool worked = false;  // in the last run: only then may the stream's longer spin apply
   for (;;) {
     if (!called()) {  // spin a little for the next frame, then sleep
       lock.unlock();
-      spin_until(called, kSpin);
+      const std::chrono::microseconds stream(helper_spin_us_.load(std::memory_order_relaxed));
+      spin_until(called, worked ? stream : kSpin);
       lock.lock();
       wake_.wait(lock, called);
     }
     if (stop_) return;
     seen_generation = generation_.load(std::memory_order_relaxed);
+    worked = false;
     if (!open_ || index + 1 >= participants_) continue;  // too late, or not needed
+    worked = true;
     ++active_;
     const Task task = task_;
     void* const context = context_;

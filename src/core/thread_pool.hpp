@@ -10,10 +10,13 @@
 // holding the frame for a whole time slice. No OpenMP or TBB is involved.
 //
 // Waking a sleeping thread takes tens of microseconds on a virtual machine, a tenth of a
-// 1080p frame. So after a run a helper spins (with a pause instruction) for up to kSpin
-// before it goes to sleep, and the caller spins for the helpers it waits on the same way:
-// frames that follow each other closely never pay a wake-up. A helper idle for longer
-// sleeps, so an idle Detector costs nothing.
+// 1080p frame. So after a run a helper spins (with a pause instruction) before it goes to
+// sleep: for kSpin, or, when the runs come in a steady stream (the last interval between
+// two runs at most kMaxSpin, and no more participants than cores), for 5/4 of that
+// interval, so that it is awake for the next frame. Spinning yields the core every few
+// microseconds to any thread that has work. The caller spins for kSpin for the helpers it waits on. A stream slower than
+// kMaxSpin per frame (video at 30 fps) gets kSpin and pays the wake-up; an idle Detector
+// sleeps and costs nothing.
 #ifndef FASTCORNER_SRC_CORE_THREAD_POOL_HPP
 #define FASTCORNER_SRC_CORE_THREAD_POOL_HPP
 
@@ -51,6 +54,7 @@ class ThreadPool {
  private:
   void helper_loop(int index, std::uint64_t seen_generation);
   static constexpr std::chrono::microseconds kSpin{250};
+  static constexpr std::chrono::microseconds kMaxSpin{5000};
 
   std::mutex mutex_;
   std::condition_variable wake_;  // helpers wait here for a new generation
@@ -63,6 +67,8 @@ class ThreadPool {
   std::atomic<int> active_{0};  // helpers inside the current run's task
   bool open_ = false;           // helpers may still join the current run
   std::atomic<std::uint64_t> generation_{0};
+  std::atomic<std::int64_t> helper_spin_us_{kSpin.count()};  // how long helpers spin after a run
+  std::chrono::steady_clock::time_point last_run_{};        // the caller's only
   std::atomic<bool> stop_{false};
 };
 
