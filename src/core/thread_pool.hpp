@@ -9,14 +9,14 @@
 // On a loaded machine a helper the scheduler wakes late then costs nothing, instead of
 // holding the frame for a whole time slice. No OpenMP or TBB is involved.
 //
-// Waking a sleeping thread takes tens of microseconds on a virtual machine, a tenth of a
-// 1080p frame. So after a run a helper spins (with a pause instruction) before it goes to
-// sleep: for kSpin, or, when the runs come in a steady stream (the last interval between
-// two runs at most kMaxSpin, and no more participants than cores), for 5/4 of that
-// interval, so that it is awake for the next frame. Spinning yields the core every few
-// microseconds to any thread that has work. The caller spins for kSpin for the helpers it waits on. A stream slower than
-// kMaxSpin per frame (video at 30 fps) gets kSpin and pays the wake-up; an idle Detector
-// sleeps and costs nothing.
+// Waking a sleeping thread takes 50 to 100 microseconds on a virtual machine, a fifth of a
+// 1080p frame on two threads. So after a run a helper spins (with a pause instruction)
+// before it goes to sleep: for kSpin, or, when the runs come in a steady stream (the last
+// interval between two runs at most kMaxSpin, and no more participants than cores), for
+// 5/4 of that interval, so that it is awake for the next frame. Spinning yields the core
+// every few microseconds to any thread that has work. The caller spins for up to kSpin for
+// the helpers it waits on. A stream slower than kMaxSpin per frame (video at 30 fps) gets
+// kSpin and pays the wake-up; an idle Detector sleeps and costs nothing.
 #ifndef FASTCORNER_SRC_CORE_THREAD_POOL_HPP
 #define FASTCORNER_SRC_CORE_THREAD_POOL_HPP
 
