@@ -364,6 +364,32 @@ TEST_P(Threads, WarmedUpThreadedFramesAllocateNothing) {
   }
 }
 
+// The guided bands partition the rows in order, shrink towards the end (so the threads
+// finish together) and are never thinner than 16 rows but for the remainder at the end.
+TEST(GuidedBands, PartitionTheRowsAndShrink) {
+  std::vector<int> bounds;
+  for (int participants = 2; participants <= 8; ++participants) {
+    for (int height = 0; height <= 5000; height += (height < 100 ? 1 : 37)) {
+      const int bands = fastcorner::detail::plan_bands(height, participants, bounds);
+      ASSERT_EQ(static_cast<int>(bounds.size()), bands + 1);
+      ASSERT_EQ(bounds.front(), 0);
+      ASSERT_EQ(bounds.back(), height);
+      for (int b = 0; b < bands; ++b) {
+        const int rows = bounds[b + 1] - bounds[b];
+        if (b + 1 < bands) {
+          EXPECT_GE(rows, 16) << "height " << height << " band " << b;
+          EXPECT_GE(rows, bounds[b + 2] - bounds[b + 1]) << "height " << height << " band " << b;
+        } else {
+          EXPECT_GE(rows, height == 0 ? 0 : 1) << "height " << height;
+        }
+      }
+    }
+  }
+  // 1080 rows on two threads: a quarter first, then ever smaller bands.
+  ASSERT_GT(fastcorner::detail::plan_bands(1080, 2, bounds), 8);
+  EXPECT_EQ(bounds[1], 270);
+}
+
 INSTANTIATE_TEST_SUITE_P(AllKernels, Threads, ::testing::ValuesIn(kernel_names()),
                          [](const ::testing::TestParamInfo<std::string>& info) {
                            std::string name = info.param;  // "xsimd-avx2" -> "xsimd_avx2"

@@ -43,9 +43,9 @@ struct FrameJob {
   std::atomic<int> next_band{0};
 };
 
-// Fills bounds with the first rows of the guided bands of [0, height) and a final `height`;
-// returns the number of bands. Depends only on height and participants, so the output order
-// (band by band) never depends on the threads.
+}  // namespace
+
+// Guided bands (parallel_detect.hpp).
 int plan_bands(int height, int participants, std::vector<int>& bounds) {
   bounds.clear();
   int y = 0;
@@ -57,6 +57,8 @@ int plan_bands(int height, int participants, std::vector<int>& bounds) {
   bounds.push_back(height);
   return static_cast<int>(bounds.size()) - 1;
 }
+
+namespace {
 
 void run_bands(void* context, int participant) {
   FrameJob& job = *static_cast<FrameJob*>(context);

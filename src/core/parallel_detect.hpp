@@ -32,6 +32,13 @@ struct ParallelState {
 // helper costs more than it saves), which changes speed only, never the output.
 int plan_participants(const ImageView& image, const Options& options) noexcept;
 
+// The guided bands of a frame of `height` rows on `participants` threads: bounds gets the
+// first row of every band and a final `height` (band b is [bounds[b], bounds[b + 1])); returns
+// the number of bands. Each band takes half of the rows not yet given out divided by the
+// participants, but at least 16 rows (the last one: what is left). Depends only on its
+// arguments, so the output order (band by band) never depends on the threads.
+int plan_bands(int height, int participants, std::vector<int>& bounds);
+
 // Tests only: the smallest share of a frame, in pixels, worth a thread of its own. 0 makes
 // every frame use options.threads (even a 1x1 image, with empty bands); < 0 restores the
 // default.
