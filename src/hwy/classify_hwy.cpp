@@ -162,14 +162,9 @@ HWY_INLINE void polarity_block(const RowWindow<N>& w, int x, V t, std::uint8_t* 
   hn::StoreU(bright ? strength : hn::Max(strength, hn::LoadU(du8, out)), du8, out);
 }
 
-// One row in passes over chunks of blocks, with no branch on the pixels: each stage writes
-// every block's index to the next stage's list and advances the count by its result. Which
-// blocks pass follows no pattern a predictor could learn, and a mispredicted branch per
-// block cost as much as the test. The row is zeroed first: blocks no stage-3 list holds stay
-// 0. The last block is shifted back to end at x_end; overlapping blocks write identical
-// values, so the order of their stores does not matter.
-constexpr int kChunkBlocks = 128;
+#include "../common/block_lists.inl"
 
+// One row: zeroed, then the three stages over lists of blocks (block_lists.inl).
 template <int N, int n>
 HWY_INLINE void classify_row(const RowWindow<N>& w, int x_begin, int x_end, V t,
                              std::uint8_t* out) {
@@ -179,36 +174,7 @@ HWY_INLINE void classify_row(const RowWindow<N>& w, int x_begin, int x_end, V t,
   const int last = x_end - lanes;  // x_end - x_begin >= lanes
   for (int x = x_begin; x < last; x += lanes) hn::StoreU(zero, du8, out + x);
   hn::StoreU(zero, du8, out + last);
-  int candidate_at[kChunkBlocks + 1], bright_at[kChunkBlocks + 1], dark_at[kChunkBlocks + 1];
-  for (int chunk = x_begin;; chunk += kChunkBlocks * lanes) {
-    // Stage 1 over the chunk's whole blocks, then the shifted last block in the final chunk.
-    const bool final_chunk = last - chunk <= kChunkBlocks * lanes;
-    const int chunk_end = final_chunk ? last : chunk + kChunkBlocks * lanes;
-    int candidates = 0;
-    for (int x = chunk; x < chunk_end; x += lanes) {
-      const bool pass = cardinal_test<N, n>(w, x, t);
-      candidate_at[candidates] = x;
-      candidates += pass;
-    }
-    if (final_chunk) {
-      const bool pass = cardinal_test<N, n>(w, last, t);
-      candidate_at[candidates] = last;
-      candidates += pass;
-    }
-    int brights = 0, darks = 0;
-    for (int i = 0; i < candidates; ++i) {
-      const int at = candidate_at[i];
-      bool bright, dark;
-      opposite_pairs_test<N, n>(w, at, t, bright, dark);
-      bright_at[brights] = at;
-      dark_at[darks] = at;
-      brights += bright;
-      darks += dark;
-    }
-    for (int i = 0; i < brights; ++i) polarity_block<N, n, true>(w, bright_at[i], t, out + bright_at[i]);
-    for (int i = 0; i < darks; ++i) polarity_block<N, n, false>(w, dark_at[i], t, out + dark_at[i]);
-    if (final_chunk) break;
-  }
+  run_block_lists<N, n>(w, x_begin, last, lanes, t, out);
 }
 
 // One pixel, straight from the definition: for rows narrower than a block.

@@ -150,14 +150,9 @@ FASTCORNER_NEON_INLINE void polarity_block(const RowWindow<N>& w, int x, uint8x1
   vst1q_u8(out, kBright ? strength : vmaxq_u8(strength, vld1q_u8(out)));
 }
 
-// One row, in passes over chunks of blocks, so that no branch depends on the pixels: each
-// stage writes every block's index to the next stage's list and advances the count by its
-// result. Which blocks pass follows no pattern a branch predictor could learn. The row is
-// zeroed first; blocks no stage-3 list holds stay 0. Blocks are at x_begin, x_begin + 16,
-// ..., and the last one is shifted back to end exactly at x_end; overlapping blocks write
-// identical values, so the order of their stores does not matter.
-constexpr int kChunkBlocks = 128;
+#include "../common/block_lists.inl"
 
+// One row: zeroed, then the three stages over lists of blocks (block_lists.inl).
 template <int N, int kArc>
 FASTCORNER_NEON_INLINE void classify_row(const RowWindow<N>& w, int x_begin, int x_end,
                                          uint8x16_t t, std::uint8_t* out) {
@@ -165,40 +160,7 @@ FASTCORNER_NEON_INLINE void classify_row(const RowWindow<N>& w, int x_begin, int
   const uint8x16_t zero = vdupq_n_u8(0);
   for (int x = x_begin; x < last; x += kLanes) vst1q_u8(out + x, zero);
   vst1q_u8(out + last, zero);
-  int candidate_at[kChunkBlocks + 1], bright_at[kChunkBlocks + 1], dark_at[kChunkBlocks + 1];
-  for (int chunk = x_begin;; chunk += kChunkBlocks * kLanes) {
-    // Stage 1 over the chunk's whole blocks, then the shifted last block in the final chunk.
-    const bool final_chunk = last - chunk <= kChunkBlocks * kLanes;
-    const int chunk_end = final_chunk ? last : chunk + kChunkBlocks * kLanes;
-    int candidates = 0;
-    for (int x = chunk; x < chunk_end; x += kLanes) {
-      const bool pass = cardinal_test<N, kArc>(w, x, t);
-      candidate_at[candidates] = x;
-      candidates += pass;
-    }
-    if (final_chunk) {
-      const bool pass = cardinal_test<N, kArc>(w, last, t);
-      candidate_at[candidates] = last;
-      candidates += pass;
-    }
-    // Stage 2 on the candidates.
-    int brights = 0, darks = 0;
-    for (int i = 0; i < candidates; ++i) {
-      const int at = candidate_at[i];
-      bool bright, dark;
-      opposite_pairs_test<N, kArc>(w, at, t, bright, dark);
-      bright_at[brights] = at;
-      dark_at[darks] = at;
-      brights += bright;
-      darks += dark;
-    }
-    // Stage 3, each polarity on its list.
-    for (int i = 0; i < brights; ++i)
-      polarity_block<N, kArc, true>(w, bright_at[i], t, out + bright_at[i]);
-    for (int i = 0; i < darks; ++i)
-      polarity_block<N, kArc, false>(w, dark_at[i], t, out + dark_at[i]);
-    if (final_chunk) break;
-  }
+  run_block_lists<N, kArc>(w, x_begin, last, kLanes, t, out);
 }
 
 // One pixel, by the definition; for rows with fewer tested pixels than one register.

@@ -175,19 +175,9 @@ __attribute__((always_inline)) inline void polarity_block(const RowWindow<N>& w,
   O::store(out, bright ? strength : O::max(strength, O::load(out)));
 }
 
-// One row, in passes over chunks of blocks, so that no branch depends on the pixels: each
-// stage appends the blocks it lets through to the next stage's list (the index is written
-// always, the count advanced by the result). On photographs 20 to 80% of blocks pass stage 1,
-// in no pattern a branch predictor could follow, and a mispredicted branch per block cost
-// as much as the test itself. The row is zeroed first; blocks no stage-3 list holds stay 0.
-//
-// Blocks are at x_begin, x_begin + W, ..., and the last one is shifted back to end exactly at
-// x_end (it recomputes a few pixels, and never reads outside the view). Overlapping blocks
-// write identical values, so the order of their stores does not matter: after the bright
-// list every pixel holds its bright strength (0 where no lane of its block passed), after the
-// dark list the larger of the two.
-enum { kChunkBlocks = 128 };
+#include "../common/block_lists.inl"
 
+// One row: zeroed, then the three stages over lists of blocks (src/common/block_lists.inl).
 template <int N, int n>
 __attribute__((always_inline)) inline void classify_row(const RowWindow<N>& w, int x_begin,
                                                         int x_end, typename O::V tv,
@@ -196,36 +186,7 @@ __attribute__((always_inline)) inline void classify_row(const RowWindow<N>& w, i
   const int last = x_end - W;  // x_end - x_begin >= W
   for (int x = x_begin; x < last; x += W) O::store(out + x, O::zero());
   O::store(out + last, O::zero());
-  int candidate_at[kChunkBlocks + 1], bright_at[kChunkBlocks + 1], dark_at[kChunkBlocks + 1];
-  for (int chunk = x_begin;; chunk += kChunkBlocks * W) {
-    // Stage 1 over the chunk's whole blocks, then the shifted last block in the final chunk.
-    const bool final_chunk = last - chunk <= kChunkBlocks * W;
-    const int chunk_end = final_chunk ? last : chunk + kChunkBlocks * W;
-    int candidates = 0;
-    for (int x = chunk; x < chunk_end; x += W) {
-      const bool pass = cardinal_test<N, n>(w, x, tv);
-      candidate_at[candidates] = x;
-      candidates += pass;
-    }
-    if (final_chunk) {
-      const bool pass = cardinal_test<N, n>(w, last, tv);
-      candidate_at[candidates] = last;
-      candidates += pass;
-    }
-    int brights = 0, darks = 0;
-    for (int i = 0; i < candidates; ++i) {
-      const int at = candidate_at[i];
-      bool bright, dark;
-      opposite_pairs_test<N, n>(w, at, tv, bright, dark);
-      bright_at[brights] = at;
-      dark_at[darks] = at;
-      brights += bright;
-      darks += dark;
-    }
-    for (int i = 0; i < brights; ++i) polarity_block<N, n, true>(w, bright_at[i], tv, out + bright_at[i]);
-    for (int i = 0; i < darks; ++i) polarity_block<N, n, false>(w, dark_at[i], tv, out + dark_at[i]);
-    if (final_chunk) break;
-  }
+  run_block_lists<N, n>(w, x_begin, last, W, tv, out);
 }
 
 #if defined(FASTCORNER_X86_COMPACT_LANES)
