@@ -29,6 +29,24 @@ struct O {
   static V keep_nonzero(V m, V v) {
     return _mm256_andnot_si256(_mm256_cmpeq_epi8(m, _mm256_setzero_si256()), v);
   }
+  // The pixels dx away on the same row as the vector `at`, from the vectors before, at and
+  // after it (vperm2i128 + vpalignr, off ports 0 and 1, instead of a load that may split).
+  enum { kShiftedRows = 1 };
+  template <int dx>
+  static V shifted(V before, V at, V after) {
+    static_assert(dx != 0 && dx > -16 && dx < 16, "a shift inside one 16-byte lane");
+    if (dx > 0) return _mm256_alignr_epi8(_mm256_permute2x128_si256(at, after, 0x21), at, dx > 0 ? dx : 1);
+    return _mm256_alignr_epi8(at, _mm256_permute2x128_si256(before, at, 0x21), dx < 0 ? 16 + dx : 1);
+  }
+  // Stages 2 and 3 on whole blocks (segment_test_blocks.inl, run_piece_lists): two pieces of
+  // 16 lanes per vector cost a vinserti128 and a load more per ring vector, on the ports the
+  // min/max need, and came out 13% slower.
+  enum { kPieces = 1 };
+  template <class At>
+  static V load_pieces(At at) { return load(at(0)); }
+  template <class At>
+  static void store_pieces(At at, V v) { store(at(0), v); }
+  static unsigned piece_bits(V v) { return any(v) ? 1u : 0u; }
 };
 
 #include "../x86/segment_test_blocks.inl"

@@ -19,4 +19,45 @@ struct Avx512Ops {
   static V bit_or(V a, V b) { return _mm512_or_si512(a, b); }
   static bool any(V v) { return _mm512_test_epi8_mask(v, v) != 0; }
   static V keep_nonzero(V m, V v) { return _mm512_maskz_mov_epi8(_mm512_test_epi8_mask(m, m), v); }
+  enum { kShiftedRows = 1 };  // stage 1 beside the centre from aligned vectors
+  // The pixels dx away on the same row as the vector `at`, from the vectors before, at and
+  // after it (valignq + vpalignr, both on port 5, instead of a split load).
+  template <int dx>
+  static V shifted(V before, V at, V after) {
+    static_assert(dx != 0 && dx > -16 && dx < 16, "a shift inside one 16-byte lane");
+    // (the zero-masked valignq with every lane kept: GCC 12 warns about the plain one's
+    // undefined pass-through operand)
+    if (dx > 0) return _mm512_alignr_epi8(_mm512_maskz_alignr_epi64(0xff, after, at, 2), at, dx > 0 ? dx : 1);
+    return _mm512_alignr_epi8(at, _mm512_maskz_alignr_epi64(0xff, at, before, 6), dx < 0 ? 16 + dx : 1);
+  }
+  // "One of each opposite pair brighter (darker)" straight into masks: the compares issue on
+  // port 5 and leave port 0, the only one for 512-bit min/max, four operations fewer.
+  static std::uint64_t one_of_each_pair_lanes(V p, V a, V b, V c, V d, V tv) {
+    const V hi = adds(p, tv), lo = subs(p, tv);
+    const __mmask64 bright = _mm512_mask_cmpgt_epu8_mask(_mm512_cmpgt_epu8_mask(max(a, c), hi), max(b, d), hi);
+    const __mmask64 dark = _mm512_mask_cmplt_epu8_mask(_mm512_cmplt_epu8_mask(min(a, c), lo), min(b, d), lo);
+    return bright | dark;
+  }
+  // Stages 2 and 3 on two pieces of 32 lanes, each from its own address: 64-pixel blocks
+  // pass stage 1 far more often than 32-pixel ones, and the second half of each vector
+  // costs one vinserti64x4 on port 5, idle in these stages. (Four pieces of 16 lanes needed
+  // three inserts per vector and gained nothing.)
+  enum { kPieces = 2 };
+  template <class At>
+  static V load_pieces(At at) {
+    const __m256i lo = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(at(0)));
+    const __m256i hi = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(at(1)));
+    // (zero-masked with every lane kept: GCC 12 warns about the plain one's pass-through)
+    return _mm512_maskz_inserti64x4(0xff, _mm512_castsi256_si512(lo), hi, 1);
+  }
+  template <class At>
+  static void store_pieces(At at, V v) {
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(at(0)), _mm512_maskz_extracti64x4_epi64(0xf, v, 0));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(at(1)), _mm512_maskz_extracti64x4_epi64(0xf, v, 1));
+  }
+  // Bit j set iff piece j has a non-zero lane.
+  static unsigned piece_bits(V v) {
+    const std::uint64_t m = _mm512_test_epi8_mask(v, v);
+    return static_cast<unsigned>((m & 0xffffffffu) != 0) | (static_cast<unsigned>((m >> 32) != 0) << 1);
+  }
 };

@@ -15,25 +15,32 @@
 // result. On photographs 20 to 80% of blocks pass stage 1, in no pattern a branch predictor
 // could follow, and a mispredicted branch per block cost as much as the test itself.
 //
-// Blocks are at x_begin, x_begin + lanes, ..., and the last one at `last` = x_end - lanes,
-// shifted back to end exactly at x_end (it recomputes a few pixels and never reads outside
-// the view). The caller has zeroed [x_begin, x_end) of the row: blocks no stage-3 list holds
-// stay 0. Overlapping blocks write identical values, so the order of their stores does not
-// matter: after the bright list every pixel holds its bright strength (0 where no lane of its
-// block passed), after the dark list the larger of the two.
+// Blocks are at grid, grid + lanes, ..., and the last one at `last` = x_end - lanes, shifted
+// back to end exactly at x_end (it recomputes a few pixels and never reads outside the view);
+// when grid > x_begin (a kernel that wants its centre loads aligned), a first block at
+// x_begin covers the pixels before the grid. The caller has zeroed [x_begin, x_end) of the
+// row: blocks no stage-3 list holds stay 0. Overlapping blocks write identical values, so
+// the order of their stores does not matter: after the bright list every pixel holds its
+// bright strength (0 where no lane of its block passed), after the dark list the larger of
+// the two.
 enum { kChunkBlocks = 128 };
 
 template <int N, int n, class Window, class Threshold>
 inline __attribute__((always_inline)) void run_block_lists(const Window& w, int x_begin,
-                                                           int last, int lanes,
+                                                           int grid, int last, int lanes,
                                                            const Threshold& t,
                                                            std::uint8_t* out) {
-  int candidate_at[kChunkBlocks + 1], bright_at[kChunkBlocks + 1], dark_at[kChunkBlocks + 1];
-  for (int chunk = x_begin;; chunk += kChunkBlocks * lanes) {
+  int candidate_at[kChunkBlocks + 2], bright_at[kChunkBlocks + 2], dark_at[kChunkBlocks + 2];
+  for (int chunk = grid;; chunk += kChunkBlocks * lanes) {
     // Stage 1 over the chunk's whole blocks, then the shifted last block in the final chunk.
     const bool final_chunk = last - chunk <= kChunkBlocks * lanes;
     const int chunk_end = final_chunk ? last : chunk + kChunkBlocks * lanes;
     int candidates = 0;
+    if (chunk == grid && grid != x_begin) {
+      const bool pass = cardinal_test<N, n>(w, x_begin, t);
+      candidate_at[candidates] = x_begin;
+      candidates += pass;
+    }
     for (int x = chunk; x < chunk_end; x += lanes) {
       const bool pass = cardinal_test<N, n>(w, x, t);
       candidate_at[candidates] = x;

@@ -15,7 +15,11 @@ namespace {
 
 struct O {
   using V = __m128i;
-  enum { kLanes = 16 };
+  enum { kLanes = 16, kPieces = 1 };  // stages 2 and 3 on whole blocks
+  // SSE2 has no byte-wise alignr: stage 1 loads x - 3 and x + 3 (shifted is never called).
+  enum { kShiftedRows = 0 };
+  template <int dx>
+  static V shifted(V, V at, V) { return at; }
   static V load(const std::uint8_t* p) { return _mm_loadu_si128(reinterpret_cast<const V*>(p)); }
   static void store(std::uint8_t* p, V v) { _mm_storeu_si128(reinterpret_cast<V*>(p), v); }
   static V zero() { return _mm_setzero_si128(); }
@@ -27,6 +31,12 @@ struct O {
   static V bit_or(V a, V b) { return _mm_or_si128(a, b); }
   static bool any(V v) { return _mm_movemask_epi8(_mm_cmpeq_epi8(v, _mm_setzero_si128())) != 0xffff; }
   static V keep_nonzero(V m, V v) { return _mm_andnot_si128(_mm_cmpeq_epi8(m, _mm_setzero_si128()), v); }
+  // Stages 2 and 3 on whole blocks: one "piece" per step.
+  template <class At>
+  static V load_pieces(At at) { return load(at(0)); }
+  template <class At>
+  static void store_pieces(At at, V v) { store(at(0), v); }
+  static unsigned piece_bits(V v) { return any(v) ? 1u : 0u; }
 };
 
 #include "../x86/segment_test_blocks.inl"

@@ -28,10 +28,12 @@
 // The circles (src/core/circles.hpp): ring pixel k is (x + dx[k], y + dy[k]).
 using detail::Circle;
 
-// Pointers to the rows y - R .. y + R of the image around the centre row y.
+// Pointers to the rows y - R .. y + R of the image around the centre row y. Blocks at x
+// from W to shifted_end have the centre row's vectors before and after them inside the row.
 template <int N>
 struct RowWindow {
   const std::uint8_t* row[2 * Circle<N>::kRadius + 1];
+  int shifted_end;
   template <int k>
   const std::uint8_t* at(int x) const {
     return row[Circle<N>::dy[k] + Circle<N>::kRadius] + x + Circle<N>::dx[k];
@@ -88,15 +90,76 @@ __attribute__((always_inline)) inline typename O::V best_arc(const typename O::V
   return best;
 }
 
-// Loads ring pixel k (a compile-time index) of the W centres starting at x.
+// Where a step's lanes come from: a whole block of W pixels at x, or (stages 2 and 3 of the
+// wider kernels) O::kPieces pieces of W / O::kPieces pixels of the row, each at its own x.
+template <int P>
+struct Pieces {
+  int x[P];
+};
+
+// Loads ring pixel k (a compile-time index) of the centres of a block or of pieces.
 template <int N, int k>
 __attribute__((always_inline)) inline typename O::V load_ring(const RowWindow<N>& w, int x) {
   return O::load(w.template at<k>(x));
 }
-template <int N, int... k>
-__attribute__((always_inline)) inline void load_ring_all(const RowWindow<N>& w, int x, typename O::V* ring,
+template <int N, int k, int P>
+__attribute__((always_inline)) inline typename O::V load_ring(const RowWindow<N>& w,
+                                                              const Pieces<P>& s) {
+  return O::load_pieces([&](int j) __attribute__((always_inline)) { return w.template at<k>(s.x[j]); });
+}
+template <int N>
+__attribute__((always_inline)) inline typename O::V load_centre(const RowWindow<N>& w, int x) {
+  return O::load(w.row[Circle<N>::kRadius] + x);
+}
+template <int N, int P>
+__attribute__((always_inline)) inline typename O::V load_centre(const RowWindow<N>& w,
+                                                                const Pieces<P>& s) {
+  return O::load_pieces(
+      [&](int j) __attribute__((always_inline)) { return w.row[Circle<N>::kRadius] + s.x[j]; });
+}
+template <int N, class At, int... k>
+__attribute__((always_inline)) inline void load_ring_all(const RowWindow<N>& w, const At& at,
+                                                         typename O::V* ring,
                                                          std::integer_sequence<int, k...>) {
-  ((ring[k] = load_ring<N, k>(w, x)), ...);
+  ((ring[k] = load_ring<N, k>(w, at)), ...);
+}
+
+// Stage 1, the cardinal pre-test of the W pixels starting at x: a necessary condition on
+// ring pixels 0, N/4, N/2, 3N/4. Saturating subtraction is monotone, so thresholds can be
+// applied after min/max reductions instead of to each ring pixel: "one of each opposite pair
+// brighter" is min(max(x0, x2), max(x1, x3)) > p + t; for 12_16, "three of four" is the
+// second smallest of the four > p + t. Non-zero in the lanes that may be a corner of either
+// polarity.
+// The centre p and the cardinal ring pixels a, b, c, d (0, N/4, N/2, 3N/4) of the block at x.
+// With O::kShiftedRows, b and d (beside the centre, on its row) are shifted out of the
+// centre row's vectors before, at and after x where those are inside the row: the kernels
+// put the centres on an aligned grid (classify_row), and an aligned load never splits a cache
+// line, where the loads at x - 3 and x + 3 would split one in every 2 (AVX2) or every time
+// (AVX-512), which bounded this test.
+template <int N>
+__attribute__((always_inline)) inline void cardinal_inputs(const RowWindow<N>& w, int x,
+                                                           typename O::V& p, typename O::V& a,
+                                                           typename O::V& b, typename O::V& c,
+                                                           typename O::V& d) {
+  using V = typename O::V;
+  constexpr int W = O::kLanes, q = N / 4;
+  static_assert(Circle<N>::dx[0] == 0 && Circle<N>::dy[q] == 0 && Circle<N>::dy[3 * q] == 0,
+                "ring pixels 0 and N/2 above and below the centre, N/4 and 3N/4 beside it");
+  a = load_ring<N, 0>(w, x);
+  c = load_ring<N, 2 * q>(w, x);
+  if constexpr (O::kShiftedRows) {
+    if (x >= W && x <= w.shifted_end) {
+      const std::uint8_t* centre = w.row[Circle<N>::kRadius] + x;
+      const V before = O::load(centre - W), after = O::load(centre + W);
+      p = O::load(centre);
+      b = O::template shifted<Circle<N>::dx[q]>(before, p, after);
+      d = O::template shifted<Circle<N>::dx[3 * q]>(before, p, after);
+      return;
+    }
+  }
+  p = load_centre<N>(w, x);
+  b = load_ring<N, q>(w, x);
+  d = load_ring<N, 3 * q>(w, x);
 }
 
 // Stage 1, the cardinal pre-test of the W pixels starting at x: a necessary condition on
@@ -106,16 +169,13 @@ __attribute__((always_inline)) inline void load_ring_all(const RowWindow<N>& w, 
 // second smallest of the four > p + t. Non-zero in the lanes that may be a corner of either
 // polarity.
 template <int N, int n>
-__attribute__((always_inline)) inline typename O::V cardinal_candidates(const RowWindow<N>& w,
-                                                                        int x, typename O::V tv) {
+__attribute__((always_inline)) inline typename O::V cardinal_keys(typename O::V p, typename O::V a,
+                                                                  typename O::V b, typename O::V c,
+                                                                  typename O::V d,
+                                                                  typename O::V tv) {
   using V = typename O::V;
-  constexpr int q = N / 4;
-  constexpr int R = Circle<N>::kRadius;
-  const V p = O::load(w.row[R] + x);
-  const V a = load_ring<N, 0>(w, x), b = load_ring<N, q>(w, x);
-  const V c = load_ring<N, 2 * q>(w, x), d = load_ring<N, 3 * q>(w, x);
   V bright_key, dark_key;  // the test passes for a lane iff key > p + t (key < p - t)
-  if (n >= 3 * q) {
+  if (n >= 3 * (N / 4)) {
     bright_key = O::max(O::min(O::min(a, c), O::max(b, d)), O::min(O::min(b, d), O::max(a, c)));
     dark_key = O::min(O::max(O::max(a, c), O::min(b, d)), O::max(O::max(b, d), O::min(a, c)));
   } else {
@@ -124,6 +184,13 @@ __attribute__((always_inline)) inline typename O::V cardinal_candidates(const Ro
   }
   // An OR, not a max: only "non-zero" matters, and logic issues on more ports than max.
   return O::bit_or(O::subs(bright_key, O::adds(p, tv)), O::subs(O::subs(p, tv), dark_key));
+}
+template <int N, int n>
+__attribute__((always_inline)) inline typename O::V cardinal_candidates(const RowWindow<N>& w,
+                                                                        int x, typename O::V tv) {
+  typename O::V p, a, b, c, d;
+  cardinal_inputs<N>(w, x, p, a, b, c, d);
+  return cardinal_keys<N, n>(p, a, b, c, d, tv);
 }
 template <int N, int n>
 __attribute__((always_inline)) inline bool cardinal_test(const RowWindow<N>& w, int x,
@@ -138,46 +205,139 @@ __attribute__((always_inline)) inline bool cardinal_test(const RowWindow<N>& w, 
 // min over k of max(x_k, x_k+N/2) > p + t (each pair has a bright pixel) and max over k of
 // min(x_k, x_k+N/2) > p + t (some pair is all bright); dark is the dual. The two reductions
 // serve both polarities: bright needs min(minP, maxQ) > p + t, dark max(minP, maxQ) < p - t.
-template <int N, int n>
-__attribute__((always_inline)) inline void opposite_pairs_test(const RowWindow<N>& w, int x,
-                                                               typename O::V tv, bool& bright,
-                                                               bool& dark) {
+template <int N, int n, class At>
+__attribute__((always_inline)) inline void opposite_pairs_candidates(const RowWindow<N>& w,
+                                                                     const At& at,
+                                                                     typename O::V tv,
+                                                                     typename O::V& bright,
+                                                                     typename O::V& dark) {
   using V = typename O::V;
   constexpr int H = N / 2;
-  constexpr int R = Circle<N>::kRadius;
-  const V p = O::load(w.row[R] + x);
+  const V p = load_centre<N>(w, at);
   V ring[N];
-  load_ring_all<N>(w, x, ring, std::make_integer_sequence<int, N>());
+  load_ring_all<N>(w, at, ring, std::make_integer_sequence<int, N>());
   V min_p = O::max(ring[0], ring[H]), max_q = O::min(ring[0], ring[H]);
   for (int k = 1; k < H; ++k) {
     min_p = O::min(min_p, O::max(ring[k], ring[k + H]));
     max_q = O::max(max_q, O::min(ring[k], ring[k + H]));
   }
-  bright = O::any(O::subs(O::min(min_p, max_q), O::adds(p, tv)));
-  dark = O::any(O::subs(O::subs(p, tv), O::max(min_p, max_q)));
+  bright = O::subs(O::min(min_p, max_q), O::adds(p, tv));  // non-zero: may be bright
+  dark = O::subs(O::subs(p, tv), O::max(min_p, max_q));    // non-zero: may be dark
+}
+template <int N, int n>
+__attribute__((always_inline)) inline void opposite_pairs_test(const RowWindow<N>& w, int x,
+                                                               typename O::V tv, bool& bright,
+                                                               bool& dark) {
+  typename O::V b, d;
+  opposite_pairs_candidates<N, n>(w, x, tv, b, d);
+  bright = O::any(b);
+  dark = O::any(d);
 }
 
 // Stage 3, the exact strength of one polarity for the W pixels starting at x: max(0, M - t)
 // is subs(best bright arc, p + t) (or subs(p - t, best dark arc)), non-zero exactly for the
 // corners of that polarity (SPEC section 3), whose strength is then m + t. Bright stores it;
 // dark, run after bright on the same row, keeps the larger of the two.
+template <int N, int n, bool bright, class At>
+__attribute__((always_inline)) inline typename O::V polarity_strength(const RowWindow<N>& w,
+                                                                      const At& at,
+                                                                      typename O::V tv) {
+  using V = typename O::V;
+  const V p = load_centre<N>(w, at);
+  V ring[N];
+  load_ring_all<N>(w, at, ring, std::make_integer_sequence<int, N>());
+  const V best = best_arc<N, n, bright>(ring);
+  const V m = bright ? O::subs(best, O::adds(p, tv)) : O::subs(O::subs(p, tv), best);
+  return O::keep_nonzero(m, O::adds(m, tv));
+}
 template <int N, int n, bool bright>
 __attribute__((always_inline)) inline void polarity_block(const RowWindow<N>& w, int x,
                                                           typename O::V tv, std::uint8_t* out) {
-  using V = typename O::V;
-  constexpr int R = Circle<N>::kRadius;
-  const V p = O::load(w.row[R] + x);
-  V ring[N];
-  load_ring_all<N>(w, x, ring, std::make_integer_sequence<int, N>());
-  const V best = best_arc<N, n, bright>(ring);
-  const V m = bright ? O::subs(best, O::adds(p, tv)) : O::subs(O::subs(p, tv), best);
-  const V strength = O::keep_nonzero(m, O::adds(m, tv));
+  const typename O::V strength = polarity_strength<N, n, bright>(w, x, tv);
   O::store(out, bright ? strength : O::max(strength, O::load(out)));
 }
 
 #include "../common/block_lists.inl"
 
-// One row: zeroed, then the three stages over lists of blocks (src/common/block_lists.inl).
+// Where a row's grid of blocks starts: at the first x >= x_begin whose centre vector is
+// aligned (with O::kShiftedRows and room for it), else at x_begin.
+template <int N>
+__attribute__((always_inline)) inline int block_grid(const RowWindow<N>& w, int x_begin, int last) {
+  if (!O::kShiftedRows) return x_begin;
+  constexpr int W = O::kLanes;
+  const int misalign =
+      static_cast<int>(reinterpret_cast<std::uintptr_t>(w.row[Circle<N>::kRadius] + x_begin) % W);
+  const int aligned = x_begin + (W - misalign) % W;
+  return aligned < last ? aligned : x_begin;
+}
+
+// The row driver of the wider kernels (O::kPieces > 1): stage 1 on whole blocks, stages 2
+// and 3 on pieces. A block that passes stage 1 mostly does so for a few of its lanes (on
+// the photographs, 60 to 97% of 64-pixel blocks pass, 13 to 23% of pixels), so each block
+// lists only its pieces that hold a candidate lane, and the later stages fill every step with
+// kPieces listed pieces, wherever in the row they are. Branch-free lists as in
+// src/common/block_lists.inl; the last step of a list repeats its last piece, which stores
+// the same values again. Pieces overlap only where the shifted last block does, and write
+// identical values there.
+template <int N, int n>
+__attribute__((always_inline)) inline void run_piece_lists(const RowWindow<N>& w, int x_begin,
+                                                           int last, typename O::V tv,
+                                                           std::uint8_t* out) {
+  using V = typename O::V;
+  constexpr int W = O::kLanes, P = O::kPieces, S = W / P;
+  constexpr int kCap = (kChunkBlocks + 2) * P + P;
+  int candidate_at[kCap], bright_at[kCap], dark_at[kCap];
+  // The pieces of steps [i, i + P) of a list of `count`: the last entry fills the step up.
+  auto step = [&](const int* list, int i, int count) __attribute__((always_inline)) {
+    Pieces<P> s;
+    for (int j = 0; j < P; ++j) s.x[j] = list[i + j < count ? i + j : count - 1];
+    return s;
+  };
+  const int grid = block_grid<N>(w, x_begin, last);
+  for (int chunk = grid;; chunk += kChunkBlocks * W) {
+    const bool final_chunk = last - chunk <= kChunkBlocks * W;
+    const int chunk_end = final_chunk ? last : chunk + kChunkBlocks * W;
+    int candidates = 0;
+    auto list_pieces = [&](int x) __attribute__((always_inline)) {
+      const unsigned bits = O::piece_bits(cardinal_candidates<N, n>(w, x, tv));
+      for (int j = 0; j < P; ++j) {
+        candidate_at[candidates] = x + S * j;
+        candidates += (bits >> j) & 1u;
+      }
+    };
+    if (chunk == grid && grid != x_begin) list_pieces(x_begin);  // the pixels before the grid
+    for (int x = chunk; x < chunk_end; x += W) list_pieces(x);
+    if (final_chunk) list_pieces(last);
+    int brights = 0, darks = 0;
+    for (int i = 0; i < candidates; i += P) {
+      const Pieces<P> s = step(candidate_at, i, candidates);
+      V b, d;
+      opposite_pairs_candidates<N, n>(w, s, tv, b, d);
+      const unsigned valid = (candidates - i >= P) ? (1u << P) - 1u : (1u << (candidates - i)) - 1u;
+      const unsigned bright = O::piece_bits(b) & valid, dark = O::piece_bits(d) & valid;
+      for (int j = 0; j < P; ++j) {
+        bright_at[brights] = s.x[j];
+        dark_at[darks] = s.x[j];
+        brights += (bright >> j) & 1u;
+        darks += (dark >> j) & 1u;
+      }
+    }
+    for (int i = 0; i < brights; i += P) {
+      const Pieces<P> s = step(bright_at, i, brights);
+      O::store_pieces([&](int j) __attribute__((always_inline)) { return out + s.x[j]; },
+                      polarity_strength<N, n, true>(w, s, tv));
+    }
+    for (int i = 0; i < darks; i += P) {
+      const Pieces<P> s = step(dark_at, i, darks);
+      auto at = [&](int j) __attribute__((always_inline)) { return out + s.x[j]; };
+      O::store_pieces(at, O::max(polarity_strength<N, n, false>(w, s, tv), O::load_pieces(at)));
+    }
+    if (final_chunk) break;
+  }
+}
+
+// One row: zeroed, then the three stages over lists of blocks (src/common/block_lists.inl)
+// or, in the wider kernels, of pieces.
 template <int N, int n>
 __attribute__((always_inline)) inline void classify_row(const RowWindow<N>& w, int x_begin,
                                                         int x_end, typename O::V tv,
@@ -186,7 +346,10 @@ __attribute__((always_inline)) inline void classify_row(const RowWindow<N>& w, i
   const int last = x_end - W;  // x_end - x_begin >= W
   for (int x = x_begin; x < last; x += W) O::store(out + x, O::zero());
   O::store(out + last, O::zero());
-  run_block_lists<N, n>(w, x_begin, last, W, tv, out);
+  if constexpr (O::kPieces > 1)
+    run_piece_lists<N, n>(w, x_begin, last, tv, out);
+  else
+    run_block_lists<N, n>(w, x_begin, block_grid<N>(w, x_begin, last), last, W, tv, out);
 }
 
 #if defined(FASTCORNER_X86_COMPACT_LANES)
@@ -197,11 +360,19 @@ __attribute__((always_inline)) inline void classify_row(const RowWindow<N>& w, i
 //   A. stage 1 per block gives the mask of candidate lanes; blocks with any are listed;
 //   B. the centre and ring pixels of the candidates are compressed into dense staging rows
 //      (compress issues on another port than the min/max of the exact test);
-//   C. the exact strength of both polarities runs on the staging rows, 64 candidates a step;
+//   C. the exact strength of both polarities runs on the staging rows, 64 candidates a step,
+//      once the whole chunk is staged (a load right after the compresses that wrote it would
+//      wait for them: store forwarding fails across several stores);
 //   D. each listed block's strengths are expanded back to its lanes (zero elsewhere).
 // Lanes past the last candidate in the last step of C hold stale bytes; their results are
-// never expanded. No branch depends on the pixels. The row is zeroed first; an overlapping
-// last block writes the same values as its neighbour (non-candidates are 0 in both).
+// never expanded. No branch depends on the pixels. The row is zeroed first.
+//
+// Stage 1 takes the centre row from aligned vectors where it can: an unaligned 64-byte load
+// always splits a cache line, and split loads bound the cardinal test. So the blocks sit on
+// a grid where the centre row is 64-byte aligned, and the pixels beside the centre are
+// shifted out of the vectors before, at and after it (O::shifted). A first block at x_begin
+// covers the pixels before the grid and the shifted-back last block those after it; each
+// owns only the lanes no grid block covers (its region), so no pixel is tested twice.
 enum { kCompactBlocks = 16 };  // 1 KiB of pixels per chunk: the staging rows stay in L1
 
 template <int N, int... k>
@@ -212,6 +383,17 @@ __attribute__((always_inline)) inline void compress_ring_all(const RowWindow<N>&
   ((O::store(stage[k] + at, O::compress(lanes, load_ring<N, k>(w, x)))), ...);
 }
 
+// Stage 1 as a mask of candidate lanes. For 9_16, 7_12 and 5_8 the last compares go straight
+// into masks (O::one_of_each_pair_lanes), on port 5 instead of port 0.
+template <int N, int n>
+__attribute__((always_inline)) inline std::uint64_t cardinal_lanes(const RowWindow<N>& w, int x,
+                                                                   typename O::V tv) {
+  typename O::V p, a, b, c, d;
+  cardinal_inputs<N>(w, x, p, a, b, c, d);
+  if (n >= 3 * (N / 4)) return O::nonzero_lanes(cardinal_keys<N, n>(p, a, b, c, d, tv));
+  return O::one_of_each_pair_lanes(p, a, b, c, d, tv);
+}
+
 template <int N, int n>
 __attribute__((always_inline)) inline void classify_row_compacted(const RowWindow<N>& w,
                                                                   int x_begin, int x_end,
@@ -219,53 +401,54 @@ __attribute__((always_inline)) inline void classify_row_compacted(const RowWindo
                                                                   std::uint8_t* out) {
   using V = typename O::V;
   constexpr int W = O::kLanes;
-  constexpr int R = Circle<N>::kRadius;
   constexpr int kStage = kCompactBlocks * W + W;
   const int last = x_end - W;  // x_end - x_begin >= W
   for (int x = x_begin; x < last; x += W) O::store(out + x, O::zero());
   O::store(out + last, O::zero());
   alignas(64) std::uint8_t stage[N + 1][kStage];  // ring pixels 0 .. N-1, then the centre
   alignas(64) std::uint8_t strength[kStage];
-  int block_at[kCompactBlocks + 1];
-  std::uint64_t block_lanes[kCompactBlocks + 1];
-  for (int chunk = x_begin;; chunk += kCompactBlocks * W) {
+  int block_at[kCompactBlocks + 2];
+  std::uint64_t block_lanes[kCompactBlocks + 2], block_region[kCompactBlocks + 2];
+  const int grid = block_grid<N>(w, x_begin, last);
+  bool lead = grid != x_begin;                // a first block at x_begin, before the grid
+  for (int chunk = grid;; chunk += kCompactBlocks * W) {
     const bool final_chunk = last - chunk <= kCompactBlocks * W;
     const int chunk_end = final_chunk ? last : chunk + kCompactBlocks * W;
     int blocks = 0;
-    auto list_candidates = [&](int x) __attribute__((always_inline)) {
-      const std::uint64_t lanes = O::nonzero_lanes(cardinal_candidates<N, n>(w, x, tv));
+    auto list = [&](int x, std::uint64_t lanes, std::uint64_t region) __attribute__((always_inline)) {
       block_at[blocks] = x;
-      block_lanes[blocks] = lanes;
-      blocks += lanes != 0;
+      block_lanes[blocks] = lanes & region;
+      block_region[blocks] = region;
+      blocks += (lanes & region) != 0;
     };
-    for (int x = chunk; x < chunk_end; x += W) list_candidates(x);
-    if (final_chunk) list_candidates(last);
-    // B and C interleaved: each full step of candidates is tested as soon as it is staged,
-    // so the compresses of one block overlap the min/max of the step before.
-    auto exact_step = [&](int j) __attribute__((always_inline)) {
+    if (lead) {
+      lead = false;
+      list(x_begin, cardinal_lanes<N, n>(w, x_begin, tv), (std::uint64_t{1} << (grid - x_begin)) - 1);
+    }
+    int x = chunk;
+    for (; x < chunk_end; x += W) list(x, cardinal_lanes<N, n>(w, x, tv), ~std::uint64_t{0});
+    // x is now the first grid block at or past last: the last block owns the lanes from it
+    if (final_chunk) list(last, cardinal_lanes<N, n>(w, last, tv), ~std::uint64_t{0} << (x - last));
+    int count = 0;
+    for (int i = 0; i < blocks; ++i) {
+      const int at = block_at[i];
+      const std::uint64_t lanes = block_lanes[i];
+      O::store(stage[N] + count, O::compress(lanes, load_centre<N>(w, at)));
+      compress_ring_all<N>(w, at, lanes, stage, count, std::make_integer_sequence<int, N>());
+      count += O::count(lanes);
+    }
+    for (int j = 0; j < count; j += W) {  // the last step may be partial
       V ring[N];
       for (int k = 0; k < N; ++k) ring[k] = O::load(stage[k] + j);
       const V p = O::load(stage[N] + j);
       const V m = O::max(O::subs(best_arc<N, n, true>(ring), O::adds(p, tv)),
                          O::subs(O::subs(p, tv), best_arc<N, n, false>(ring)));
       O::store(strength + j, O::keep_nonzero(m, O::adds(m, tv)));
-    };
-    int count = 0, tested = 0;
-    for (int i = 0; i < blocks; ++i) {
-      const int x = block_at[i];
-      const std::uint64_t lanes = block_lanes[i];
-      O::store(stage[N] + count, O::compress(lanes, O::load(w.row[R] + x)));
-      compress_ring_all<N>(w, x, lanes, stage, count, std::make_integer_sequence<int, N>());
-      count += O::count(lanes);
-      if (count - tested >= W) {
-        exact_step(tested);
-        tested += W;
-      }
     }
-    if (tested < count) exact_step(tested);  // the partial last step
     int from = 0;
     for (int i = 0; i < blocks; ++i) {
-      O::store(out + block_at[i], O::expand(block_lanes[i], O::load(strength + from)));
+      O::store_lanes(out + block_at[i], block_region[i],
+                     O::expand(block_lanes[i], O::load(strength + from)));
       from += O::count(block_lanes[i]);
     }
     if (final_chunk) break;
@@ -314,6 +497,7 @@ void classify_rows(const detail::BandJob& job) {
   for (int y = y_begin; y < y_end; ++y) {
     RowWindow<N> w;
     for (int dy = -R; dy <= R; ++dy) w.row[dy + R] = image + (y + dy) * stride;
+    w.shifted_end = job.width - 2 * W;
     std::uint8_t* out = strength + (y - y_begin) * out_stride;
     if (x_end - x_begin < W) {
       for (int x = x_begin; x < x_end; ++x) out[x] = classify_pixel<N, n>(w, x, t);
