@@ -131,6 +131,10 @@ Status run_rows(Workspace& ws, const KernelEntry& kernel, const ImageView& image
   const int offset = inclusive ? 0 : 1;
   // NMS and output of one row (suppress.cpp), in spans so the survivors fit on the stack.
   const SuppressRule rule{options.nms, options.score, offset};
+  // The default rule's implementation, looked up once: at 1920x1080 most rows hold only a
+  // few corners, and the per-span dispatch cost a few percent of the frame.
+  const SuppressStrictFn default_rule =
+      rule.score == Score::threshold && rule.nms == Nms::strict ? default_rule_suppressor() : nullptr;
   const int scan_end = ((w - r) + 7) & ~7;  // whole words; the map is zero past w - r
   auto emit_row = [&](int y) {
     SuppressRows rows{{map_row(y - 1), map_row(y), map_row(y + 1)}, {nullptr, nullptr, nullptr}};
@@ -138,7 +142,10 @@ Status run_rows(Workspace& ws, const KernelEntry& kernel, const ImageView& image
     std::int32_t xs[kSuppressSpan], scores[kSuppressSpan];
     for (int x = 0; x < scan_end; x += kSuppressSpan) {
       const int end = std::min(x + static_cast<int>(kSuppressSpan), scan_end);
-      const int n = suppress_span(rows, rule, x, end, xs, scores);
+      const int n = default_rule != nullptr
+                        ? default_rule(rows.strength[0], rows.strength[1], rows.strength[2],
+                                       offset, x, end, xs, scores)
+                        : suppress_span(rows, rule, x, end, xs, scores);
       for (int i = 0; i < n; ++i) sink.push(xs[i], y, scores[i]);
     }
   };

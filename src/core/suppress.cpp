@@ -131,17 +131,16 @@ int suppress_strict_threshold_baseline(const std::uint8_t* up, const std::uint8_
   return n;
 }
 
+SuppressStrictFn default_rule_suppressor() noexcept {
+  const SuppressStrictFn isa = strict_suppressor();  // chosen once, by the dispatcher
+  return isa != nullptr ? isa : &suppress_strict_threshold_baseline;
+}
+
 int suppress_span(const SuppressRows& rows, const SuppressRule& rule, int x_begin, int x_end,
                   std::int32_t* xs, std::int32_t* scores) noexcept {
-  if (rule.score == Score::threshold && rule.nms == Nms::strict) {
-    const SuppressStrictFn isa = strict_suppressor();  // chosen once, by the dispatcher
-    if (isa != nullptr)
-      return isa(rows.strength[0], rows.strength[1], rows.strength[2], rule.offset, x_begin,
-                 x_end, xs, scores);
-    return suppress_strict_threshold_baseline(rows.strength[0], rows.strength[1],
-                                              rows.strength[2], rule.offset, x_begin, x_end,
-                                              xs, scores);
-  }
+  if (rule.score == Score::threshold && rule.nms == Nms::strict)
+    return default_rule_suppressor()(rows.strength[0], rows.strength[1], rows.strength[2],
+                                     rule.offset, x_begin, x_end, xs, scores);
   const std::uint8_t* up = rows.strength[0];
   const std::uint8_t* cur = rows.strength[1];
   const std::uint8_t* down = rows.strength[2];

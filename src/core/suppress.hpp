@@ -8,6 +8,7 @@
 
 #include <cstdint>
 
+#include "../../dispatch/kernels.hpp"
 #include "fastcorner/fastcorner.hpp"
 
 namespace fastcorner {
@@ -33,6 +34,10 @@ enum { kSuppressSpan = 1024 };  // most pixels one call looks at
 // x_end - x_begin <= kSuppressSpan, and the map rows are readable over [x_begin - 1, x_end + 32].
 int suppress_span(const SuppressRows& rows, const SuppressRule& rule, int x_begin, int x_end,
                   std::int32_t* xs, std::int32_t* scores) noexcept;
+
+// The implementation suppress_span uses for the default rule (threshold score, strict NMS)
+// on this CPU, for a caller that looks it up once per frame rather than once per span.
+SuppressStrictFn default_rule_suppressor() noexcept;
 
 // The default rule (threshold score, strict NMS) in baseline code, 16 pixels per step with
 // SSE2 (portable C++ elsewhere): what suppress_span uses when no ISA version is chosen
