@@ -104,6 +104,56 @@ TEST_P(KernelEquivalence, MatchesReferenceOnRandomImages) {
   }
 }
 
+// Rows much wider than the random images: chunk boundaries of every row driver (128 blocks
+// of 16 to 64 pixels; 16 blocks of 64 with lane compaction) and their first and last blocks
+// at every alignment. In the "all candidates" rows every pixel passes the cardinal pre-test:
+// pixels alternate between 0 and 255 so that the four cardinal ring pixels (1, 2 or 3 away)
+// always hold the other value; the compacting kernel then stages the most lanes a chunk can.
+TEST_P(KernelEquivalence, MatchesReferenceOnWideRows) {
+  const std::string kernel = GetParam();
+  bool usable = false;
+  for (std::size_t i = 0; i < fastcorner::kernel_count(); ++i) {
+    const fastcorner::KernelInfo k = fastcorner::kernel_info(i);
+    if (kernel == k.name) usable = k.compiled && k.supported;
+  }
+  if (!usable) GTEST_SKIP() << kernel << " is not compiled in or not supported here";
+  fastcorner::Detector det_kernel, det_ref;
+  std::vector<Keypoint> got, want;
+  std::mt19937 rng(12345);
+  for (int pattern = 0; pattern < 6; ++pattern) {
+    const int radius = pattern <= 3 ? 3 : pattern == 4 ? 2 : 1;  // 9..12_16, 7_12, 5_8
+    for (const int w : {1151, 8400}) {
+      for (const std::size_t offset : {std::size_t{0}, std::size_t{37}}) {
+        for (const bool all_candidates : {true, false}) {
+          const int h = 9;
+          fctest::OwnedImage img = fctest::make_image(w, h, w, offset);
+          if (all_candidates) {
+            const int step = radius == 2 ? 2 : 1;  // x + y changes parity at distance `radius`
+            for (int y = 0; y < h; ++y)
+              for (int x = 0; x < w; ++x)
+                img.at(x, y) = ((x + y) / step) % 2 != 0 ? 255 : 0;
+          } else {
+            fctest::fill(img, fctest::Content::uniform_noise, rng);
+          }
+          fastcorner::Options o;
+          o.pattern = static_cast<fastcorner::Pattern>(pattern);
+          o.threshold = all_candidates ? 0 : 20;
+          o.kernel = kernel.c_str();
+          const fastcorner::Result rk = det_kernel.detect(img.view(), o, got);
+          o.kernel = "reference";
+          const fastcorner::Result rr = det_ref.detect(img.view(), o, want);
+          ASSERT_TRUE(rk.ok() && rr.ok()) << rk.message << rr.message;
+          std::string why;
+          ASSERT_TRUE(same(got, want, &why))
+              << kernel << " differs from reference: " << w << "x" << h << " offset=" << offset
+              << (all_candidates ? " all candidates " : " noise ") << fctest::describe(o) << ": "
+              << why;
+        }
+      }
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(AllKernels, KernelEquivalence, ::testing::ValuesIn(usable_kernels()),
                          [](const ::testing::TestParamInfo<std::string>& p) {
                            // gtest names allow only [A-Za-z0-9_]: "xsimd-avx2" -> "xsimd_avx2"

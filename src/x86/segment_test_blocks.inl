@@ -124,12 +124,6 @@ __attribute__((always_inline)) inline void load_ring_all(const RowWindow<N>& w, 
   ((ring[k] = load_ring<N, k>(w, at)), ...);
 }
 
-// Stage 1, the cardinal pre-test of the W pixels starting at x: a necessary condition on
-// ring pixels 0, N/4, N/2, 3N/4. Saturating subtraction is monotone, so thresholds can be
-// applied after min/max reductions instead of to each ring pixel: "one of each opposite pair
-// brighter" is min(max(x0, x2), max(x1, x3)) > p + t; for 12_16, "three of four" is the
-// second smallest of the four > p + t. Non-zero in the lanes that may be a corner of either
-// polarity.
 // The centre p and the cardinal ring pixels a, b, c, d (0, N/4, N/2, 3N/4) of the block at x.
 // With O::kShiftedRows, b and d (beside the centre, on its row) are shifted out of the
 // centre row's vectors before, at and after x where those are inside the row: the kernels
@@ -374,11 +368,15 @@ __attribute__((always_inline)) inline void classify_row(const RowWindow<N>& w, i
 // covers the pixels before the grid and the shifted-back last block those after it; each
 // owns only the lanes no grid block covers (its region), so no pixel is tested twice.
 enum { kCompactBlocks = 16 };  // 1 KiB of pixels per chunk: the staging rows stay in L1
+// A chunk lists at most kCompactBlocks grid blocks, the first block of the row and the last
+// one, whose lanes together cover fewer than (kCompactBlocks + 2) * W pixels; a store or
+// load of a staging row may reach W bytes past the last candidate.
+enum { kStage = (kCompactBlocks + 2) * O::kLanes + O::kLanes };
 
 template <int N, int... k>
 __attribute__((always_inline)) inline void compress_ring_all(const RowWindow<N>& w, int x,
                                                              std::uint64_t lanes,
-                                                             std::uint8_t (*stage)[kCompactBlocks * O::kLanes + O::kLanes],
+                                                             std::uint8_t (*stage)[kStage],
                                                              int at, std::integer_sequence<int, k...>) {
   ((O::store(stage[k] + at, O::compress(lanes, load_ring<N, k>(w, x)))), ...);
 }
@@ -401,7 +399,6 @@ __attribute__((always_inline)) inline void classify_row_compacted(const RowWindo
                                                                   std::uint8_t* out) {
   using V = typename O::V;
   constexpr int W = O::kLanes;
-  constexpr int kStage = kCompactBlocks * W + W;
   const int last = x_end - W;  // x_end - x_begin >= W
   for (int x = x_begin; x < last; x += W) O::store(out + x, O::zero());
   O::store(out + last, O::zero());
