@@ -23,7 +23,6 @@ struct O : Avx512Ops {
   static V expand(std::uint64_t lanes, V v) { return _mm512_maskz_expand_epi8(lanes, v); }
   static int count(std::uint64_t lanes) { return static_cast<int>(_mm_popcnt_u64(lanes)); }
   static void store_lanes(std::uint8_t* p, std::uint64_t lanes, V v) { _mm512_mask_storeu_epi8(p, lanes, v); }
-
 };
 
 #include "../x86/segment_test_blocks.inl"

@@ -132,7 +132,7 @@ Status run_rows(Workspace& ws, const KernelEntry& kernel, const ImageView& image
   // NMS and output of one row (suppress.cpp), in spans so the survivors fit on the stack.
   const SuppressRule rule{options.nms, options.score, offset};
   // The default rule's implementation, looked up once: at 1920x1080 most rows hold only a
-  // few corners, and the per-span dispatch cost a few percent of the frame.
+  // few corners, and the per-span dispatch cost about 1% of the frame.
   const SuppressStrictFn default_rule =
       rule.score == Score::threshold && rule.nms == Nms::strict ? default_rule_suppressor() : nullptr;
   const int scan_end = ((w - r) + 7) & ~7;  // whole words; the map is zero past w - r
