@@ -13,12 +13,13 @@ scripts/install-deps.sh core cross
 start=$(date +%s)
 export FASTCORNER_TEST_SCALE=${FASTCORNER_TEST_SCALE:-0.05}
 
-# full_neon QEMU TRIPLE BUILD: the randomised NEON-versus-reference test at full count.
+# full_neon QEMU TRIPLE BUILD: the randomised NEON-versus-reference tests at full count (every
+# test of the suite for the neon kernel must run and pass; none may skip).
 full_neon() {
   local out
   out=$(env -u FASTCORNER_TEST_SCALE "$1" -L "/usr/$2" "$3/tests/test_random_equivalence" \
         --gtest_filter='*/neon' 2>&1) || { echo "$out"; exit 1; }
-  grep -q '\[  PASSED  \] 1 test' <<<"$out" && ! grep -q SKIPPED <<<"$out" ||
+  grep -Eq '\[  PASSED  \] [1-9][0-9]* tests?\.' <<<"$out" && ! grep -q SKIPPED <<<"$out" ||
     { echo "$out"; echo "40-cross: the neon kernel did not run on $2" >&2; exit 1; }
   echo "== 40-cross: neon vs reference, 10,000 images per pattern on $2: passed"
 }
