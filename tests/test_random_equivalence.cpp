@@ -50,22 +50,45 @@ bool same(const std::vector<Keypoint>& a, const std::vector<Keypoint>& b, std::s
   return a.size() == b.size();
 }
 
+// Why `kernel` cannot run here, or "" when it can.
+std::string skip_reason(const std::string& kernel) {
+  for (std::size_t i = 0; i < fastcorner::kernel_count(); ++i) {
+    const fastcorner::KernelInfo k = fastcorner::kernel_info(i);
+    if (kernel != k.name) continue;
+    if (!k.compiled) return kernel + " is not compiled into this build";
+    if (!k.supported) return "this CPU cannot run " + kernel;
+    return "";
+  }
+  return "no kernel is named " + kernel;
+}
+
+// Detects with `kernel` and with the reference (options o otherwise) and compares.
+::testing::AssertionResult matches_reference(fastcorner::Detector& det_kernel,
+                                             fastcorner::Detector& det_ref,
+                                             const fctest::OwnedImage& img, fastcorner::Options o,
+                                             const std::string& kernel) {
+  std::vector<Keypoint> got, want;
+  o.kernel = kernel.c_str();
+  const fastcorner::Result rk = det_kernel.detect(img.view(), o, got);
+  o.kernel = "reference";
+  const fastcorner::Result rr = det_ref.detect(img.view(), o, want);
+  if (!rk.ok() || !rr.ok()) return ::testing::AssertionFailure() << rk.message << rr.message;
+  std::string why;
+  if (!same(got, want, &why))
+    return ::testing::AssertionFailure() << kernel << " differs from reference: " << why;
+  return ::testing::AssertionSuccess();
+}
+
 TEST_P(KernelEquivalence, MatchesReferenceOnRandomImages) {
   const std::string kernel = GetParam();
-  const fastcorner::KernelInfo* info = nullptr;
-  fastcorner::KernelInfo found{};
-  for (std::size_t i = 0; i < fastcorner::kernel_count(); ++i)
-    if (kernel == fastcorner::kernel_info(i).name) { found = fastcorner::kernel_info(i); info = &found; }
-  ASSERT_NE(info, nullptr);
-  if (!info->compiled) GTEST_SKIP() << kernel << " is not compiled into this build";
-  if (!info->supported) GTEST_SKIP() << "this CPU cannot run " << kernel;
+  const std::string skip = skip_reason(kernel);
+  if (!skip.empty()) GTEST_SKIP() << skip;
 
   const int kImagesPerPattern = images_per_pattern();
   if (kImagesPerPattern != 10000)
     std::printf("FASTCORNER_TEST_SCALE: %d images per pattern instead of 10000\n", kImagesPerPattern);
   const int thresholds[] = {0, 1, 2, 5, 10, 20, 40, 80, 128, 200, 254, 255};
   fastcorner::Detector det_kernel, det_ref;
-  std::vector<Keypoint> got, want;
   for (int pattern = 0; pattern < 6; ++pattern) {
     for (int i = 0; i < kImagesPerPattern; ++i) {
       const unsigned seed = 1000003u * pattern + i;
@@ -90,16 +113,10 @@ TEST_P(KernelEquivalence, MatchesReferenceOnRandomImages) {
       fastcorner::Options o = combos[u(rng) % combos.size()];
       o.pattern = static_cast<fastcorner::Pattern>(pattern);
       if (o.comparison == fastcorner::Comparison::inclusive && o.threshold == 0) o.threshold = 1;
-      o.kernel = kernel.c_str();
-      const fastcorner::Result rk = det_kernel.detect(img.view(), o, got);
-      o.kernel = "reference";
-      const fastcorner::Result rr = det_ref.detect(img.view(), o, want);
-      ASSERT_TRUE(rk.ok() && rr.ok()) << rk.message << rr.message;
-      std::string why;
-      ASSERT_TRUE(same(got, want, &why))
-          << kernel << " differs from reference: seed=" << seed << " " << w << "x" << h
-          << " stride=" << stride << " offset=" << offset << " content="
-          << fctest::content_name(content) << " " << fctest::describe(o) << ": " << why;
+      ASSERT_TRUE(matches_reference(det_kernel, det_ref, img, o, kernel))
+          << "seed=" << seed << " " << w << "x" << h << " stride=" << stride
+          << " offset=" << offset << " content=" << fctest::content_name(content) << " "
+          << fctest::describe(o);
     }
   }
 }
@@ -111,14 +128,9 @@ TEST_P(KernelEquivalence, MatchesReferenceOnRandomImages) {
 // always hold the other value; the compacting kernel then stages the most lanes a chunk can.
 TEST_P(KernelEquivalence, MatchesReferenceOnWideRows) {
   const std::string kernel = GetParam();
-  bool usable = false;
-  for (std::size_t i = 0; i < fastcorner::kernel_count(); ++i) {
-    const fastcorner::KernelInfo k = fastcorner::kernel_info(i);
-    if (kernel == k.name) usable = k.compiled && k.supported;
-  }
-  if (!usable) GTEST_SKIP() << kernel << " is not compiled in or not supported here";
+  const std::string skip = skip_reason(kernel);
+  if (!skip.empty()) GTEST_SKIP() << skip;
   fastcorner::Detector det_kernel, det_ref;
-  std::vector<Keypoint> got, want;
   std::mt19937 rng(12345);
   for (int pattern = 0; pattern < 6; ++pattern) {
     const int radius = pattern <= 3 ? 3 : pattern == 4 ? 2 : 1;  // 9..12_16, 7_12, 5_8
@@ -138,16 +150,9 @@ TEST_P(KernelEquivalence, MatchesReferenceOnWideRows) {
           fastcorner::Options o;
           o.pattern = static_cast<fastcorner::Pattern>(pattern);
           o.threshold = all_candidates ? 0 : 20;
-          o.kernel = kernel.c_str();
-          const fastcorner::Result rk = det_kernel.detect(img.view(), o, got);
-          o.kernel = "reference";
-          const fastcorner::Result rr = det_ref.detect(img.view(), o, want);
-          ASSERT_TRUE(rk.ok() && rr.ok()) << rk.message << rr.message;
-          std::string why;
-          ASSERT_TRUE(same(got, want, &why))
-              << kernel << " differs from reference: " << w << "x" << h << " offset=" << offset
-              << (all_candidates ? " all candidates " : " noise ") << fctest::describe(o) << ": "
-              << why;
+          ASSERT_TRUE(matches_reference(det_kernel, det_ref, img, o, kernel))
+              << w << "x" << h << " offset=" << offset
+              << (all_candidates ? " all candidates " : " noise ") << fctest::describe(o);
         }
       }
     }
