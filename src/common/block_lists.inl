@@ -1,5 +1,6 @@
-// The row driver of every SIMD kernel (x86 hand-written, NEON, xsimd, Highway): the three
-// stages of a row over branch-free lists of blocks.
+// The row driver of the NEON, xsimd and Highway kernels: the three stages of a row over
+// branch-free lists of blocks. (The hand-written x86 kernels have their own, with an aligned
+// grid for stage 1 and pieces for stages 2 and 3: src/x86/segment_test_blocks.inl.)
 //
 // Textually included by each kernel INSIDE its own namespace (an anonymous one, or Highway's
 // per-target HWY_NAMESPACE), after it has defined, for its own vectors,
@@ -15,10 +16,9 @@
 // result. On photographs 20 to 80% of blocks pass stage 1, in no pattern a branch predictor
 // could follow, and a mispredicted branch per block cost as much as the test itself.
 //
-// Blocks are at grid, grid + lanes, ..., and the last one at `last` = x_end - lanes, shifted
-// back to end exactly at x_end (it recomputes a few pixels and never reads outside the view);
-// when grid > x_begin (a kernel that wants its centre loads aligned), a first block at
-// x_begin covers the pixels before the grid. The caller has zeroed [x_begin, x_end) of the
+// Blocks are at x_begin, x_begin + lanes, ..., and the last one at `last` = x_end - lanes,
+// shifted back to end exactly at x_end (it recomputes a few pixels and never reads outside
+// the view). The caller has zeroed [x_begin, x_end) of the
 // row: blocks no stage-3 list holds stay 0. Overlapping blocks write identical values, so
 // the order of their stores does not matter: after the bright list every pixel holds its
 // bright strength (0 where no lane of its block passed), after the dark list the larger of
@@ -27,20 +27,15 @@ enum { kChunkBlocks = 128 };
 
 template <int N, int n, class Window, class Threshold>
 inline __attribute__((always_inline)) void run_block_lists(const Window& w, int x_begin,
-                                                           int grid, int last, int lanes,
+                                                           int last, int lanes,
                                                            const Threshold& t,
                                                            std::uint8_t* out) {
-  int candidate_at[kChunkBlocks + 2], bright_at[kChunkBlocks + 2], dark_at[kChunkBlocks + 2];
-  for (int chunk = grid;; chunk += kChunkBlocks * lanes) {
+  int candidate_at[kChunkBlocks + 1], bright_at[kChunkBlocks + 1], dark_at[kChunkBlocks + 1];
+  for (int chunk = x_begin;; chunk += kChunkBlocks * lanes) {
     // Stage 1 over the chunk's whole blocks, then the shifted last block in the final chunk.
     const bool final_chunk = last - chunk <= kChunkBlocks * lanes;
     const int chunk_end = final_chunk ? last : chunk + kChunkBlocks * lanes;
     int candidates = 0;
-    if (chunk == grid && grid != x_begin) {
-      const bool pass = cardinal_test<N, n>(w, x_begin, t);
-      candidate_at[candidates] = x_begin;
-      candidates += pass;
-    }
     for (int x = chunk; x < chunk_end; x += lanes) {
       const bool pass = cardinal_test<N, n>(w, x, t);
       candidate_at[candidates] = x;

@@ -174,7 +174,7 @@ HWY_INLINE void classify_row(const RowWindow<N>& w, int x_begin, int x_end, V t,
   const int last = x_end - lanes;  // x_end - x_begin >= lanes
   for (int x = x_begin; x < last; x += lanes) hn::StoreU(zero, du8, out + x);
   hn::StoreU(zero, du8, out + last);
-  run_block_lists<N, n>(w, x_begin, x_begin, last, lanes, t, out);
+  run_block_lists<N, n>(w, x_begin, last, lanes, t, out);
 }
 
 // One pixel, straight from the definition: for rows narrower than a block.

@@ -160,7 +160,7 @@ FASTCORNER_NEON_INLINE void classify_row(const RowWindow<N>& w, int x_begin, int
   const uint8x16_t zero = vdupq_n_u8(0);
   for (int x = x_begin; x < last; x += kLanes) vst1q_u8(out + x, zero);
   vst1q_u8(out + last, zero);
-  run_block_lists<N, kArc>(w, x_begin, x_begin, last, kLanes, t, out);
+  run_block_lists<N, kArc>(w, x_begin, last, kLanes, t, out);
 }
 
 // One pixel, by the definition; for rows with fewer tested pixels than one register.

@@ -156,6 +156,39 @@ __attribute__((always_inline)) inline void cardinal_inputs(const RowWindow<N>& w
   d = load_ring<N, 3 * q>(w, x);
 }
 
+// The same inputs for the grid blocks x = from, from + W, ... below `to`, each handed to
+// f(x, p, a, b, c, d). Where the centre row's vectors before and after a block are inside
+// the row (W <= x <= shifted_end), they roll from one block to the next: a block loads one
+// new centre vector, and tests nothing about where it is.
+template <int N, class F>
+__attribute__((always_inline)) inline void for_each_cardinal_block(const RowWindow<N>& w,
+                                                                   int from, int to, F f) {
+  using V = typename O::V;
+  constexpr int W = O::kLanes, q = N / 4;
+  int x = from;
+  auto one_block = [&](int at) __attribute__((always_inline)) {
+    V p, a, b, c, d;
+    cardinal_inputs<N>(w, at, p, a, b, c, d);
+    f(at, p, a, b, c, d);
+  };
+  if constexpr (O::kShiftedRows) {
+    for (; x < to && x < W; x += W) one_block(x);
+    const int interior_end = to <= w.shifted_end ? to : w.shifted_end + 1;
+    if (x < interior_end) {
+      const std::uint8_t* centre = w.row[Circle<N>::kRadius];
+      V before = O::load(centre + x - W), at = O::load(centre + x);
+      for (; x < interior_end; x += W) {
+        const V after = O::load(centre + x + W);
+        f(x, at, load_ring<N, 0>(w, x), O::template shifted<Circle<N>::dx[q]>(before, at, after),
+          load_ring<N, 2 * q>(w, x), O::template shifted<Circle<N>::dx[3 * q]>(before, at, after));
+        before = at;
+        at = after;
+      }
+    }
+  }
+  for (; x < to; x += W) one_block(x);
+}
+
 // Stage 1, the cardinal pre-test of the W pixels starting at x: a necessary condition on
 // ring pixels 0, N/4, N/2, 3N/4. Saturating subtraction is monotone, so thresholds can be
 // applied after min/max reductions instead of to each ring pixel: "one of each opposite pair
@@ -186,11 +219,6 @@ __attribute__((always_inline)) inline typename O::V cardinal_candidates(const Ro
   cardinal_inputs<N>(w, x, p, a, b, c, d);
   return cardinal_keys<N, n>(p, a, b, c, d, tv);
 }
-template <int N, int n>
-__attribute__((always_inline)) inline bool cardinal_test(const RowWindow<N>& w, int x,
-                                                         typename O::V tv) {
-  return O::any(cardinal_candidates<N, n>(w, x, tv));
-}
 
 // Stage 2, on the blocks stage 1 let through: a stronger necessary condition per polarity
 // from all N ring pixels, at a third of the cost of the exact test. Any N/2 contiguous ring
@@ -218,15 +246,6 @@ __attribute__((always_inline)) inline void opposite_pairs_candidates(const RowWi
   bright = O::subs(O::min(min_p, max_q), O::adds(p, tv));  // non-zero: may be bright
   dark = O::subs(O::subs(p, tv), O::max(min_p, max_q));    // non-zero: may be dark
 }
-template <int N, int n>
-__attribute__((always_inline)) inline void opposite_pairs_test(const RowWindow<N>& w, int x,
-                                                               typename O::V tv, bool& bright,
-                                                               bool& dark) {
-  typename O::V b, d;
-  opposite_pairs_candidates<N, n>(w, x, tv, b, d);
-  bright = O::any(b);
-  dark = O::any(d);
-}
 
 // Stage 3, the exact strength of one polarity for the W pixels starting at x: max(0, M - t)
 // is subs(best bright arc, p + t) (or subs(p - t, best dark arc)), non-zero exactly for the
@@ -244,14 +263,6 @@ __attribute__((always_inline)) inline typename O::V polarity_strength(const RowW
   const V m = bright ? O::subs(best, O::adds(p, tv)) : O::subs(O::subs(p, tv), best);
   return O::keep_nonzero(m, O::adds(m, tv));
 }
-template <int N, int n, bool bright>
-__attribute__((always_inline)) inline void polarity_block(const RowWindow<N>& w, int x,
-                                                          typename O::V tv, std::uint8_t* out) {
-  const typename O::V strength = polarity_strength<N, n, bright>(w, x, tv);
-  O::store(out, bright ? strength : O::max(strength, O::load(out)));
-}
-
-#include "../common/block_lists.inl"
 
 // Where a row's grid of blocks starts: at the first x >= x_begin whose centre vector is
 // aligned (with O::kShiftedRows and room for it), else at x_begin.
@@ -265,16 +276,29 @@ __attribute__((always_inline)) inline int block_grid(const RowWindow<N>& w, int 
   return aligned < last ? aligned : x_begin;
 }
 
-// The row driver of the wider kernels (O::kPieces > 1): stage 1 on whole blocks, stages 2
-// and 3 on pieces. A block that passes stage 1 mostly does so for a few of its lanes (on
-// the photographs, 60 to 97% of 64-pixel blocks pass, 13 to 23% of pixels), so each block
-// lists only its pieces that hold a candidate lane, and the later stages fill every step with
-// kPieces listed pieces, wherever in the row they are. Branch-free lists as in
-// src/common/block_lists.inl; the last step of a list repeats its last piece, which stores
-// the same values again. Pieces overlap only where the shifted last block does, and write
-// identical values there.
+// The row driver: the three stages over branch-free lists, a chunk of blocks at a time.
+// Each stage writes every entry's x to the next stage's list and advances the count by its
+// result, so no branch depends on the pixels: on photographs 20 to 80% of blocks pass
+// stage 1, in no pattern a predictor could follow, and a mispredicted branch per block cost
+// as much as the test itself (src/common/block_lists.inl is the same driver for the kernels
+// without pieces or an aligned grid).
+//
+// Stage 1 runs on whole blocks: on the grid from block_grid, a first block at x_begin when
+// the grid starts later, and the last block shifted back to end exactly at x_end (it
+// recomputes a few pixels and never reads outside the view). Stages 2 and 3 run on steps
+// of O::kPieces pieces of W / kPieces lanes, each from its own place in the row (kPieces is
+// 1 for SSE2 and AVX2: a step is a block). A block that passes stage 1 mostly does so for a
+// few of its lanes (on the photographs, 60 to 97% of 64-pixel blocks pass, 13 to 23% of
+// pixels), so each block lists only its pieces that hold a candidate lane. The last step of
+// a list repeats its last piece, which stores the same values again.
+//
+// The caller has zeroed the row: pieces no stage-3 list holds stay 0. Pieces overlap only
+// where the lead or the last block does, and write identical values there; after the bright
+// list every pixel holds its bright strength, after the dark list the larger of the two.
+enum { kChunkBlocks = 128 };
+
 template <int N, int n>
-__attribute__((always_inline)) inline void run_piece_lists(const RowWindow<N>& w, int x_begin,
+__attribute__((always_inline)) inline void run_stage_lists(const RowWindow<N>& w, int x_begin,
                                                            int last, typename O::V tv,
                                                            std::uint8_t* out) {
   using V = typename O::V;
@@ -292,16 +316,20 @@ __attribute__((always_inline)) inline void run_piece_lists(const RowWindow<N>& w
     const bool final_chunk = last - chunk <= kChunkBlocks * W;
     const int chunk_end = final_chunk ? last : chunk + kChunkBlocks * W;
     int candidates = 0;
-    auto list_pieces = [&](int x) __attribute__((always_inline)) {
-      const unsigned bits = O::piece_bits(cardinal_candidates<N, n>(w, x, tv));
+    auto list_pieces = [&](int x, V keys) __attribute__((always_inline)) {
+      const unsigned bits = O::piece_bits(keys);
       for (int j = 0; j < P; ++j) {
         candidate_at[candidates] = x + S * j;
         candidates += (bits >> j) & 1u;
       }
     };
-    if (chunk == grid && grid != x_begin) list_pieces(x_begin);  // the pixels before the grid
-    for (int x = chunk; x < chunk_end; x += W) list_pieces(x);
-    if (final_chunk) list_pieces(last);
+    if (chunk == grid && grid != x_begin)  // the pixels before the grid
+      list_pieces(x_begin, cardinal_candidates<N, n>(w, x_begin, tv));
+    for_each_cardinal_block<N>(
+        w, chunk, chunk_end, [&](int x, V p, V a, V b, V c, V d) __attribute__((always_inline)) {
+          list_pieces(x, cardinal_keys<N, n>(p, a, b, c, d, tv));
+        });
+    if (final_chunk) list_pieces(last, cardinal_candidates<N, n>(w, last, tv));
     int brights = 0, darks = 0;
     for (int i = 0; i < candidates; i += P) {
       const Pieces<P> s = step(candidate_at, i, candidates);
@@ -330,8 +358,7 @@ __attribute__((always_inline)) inline void run_piece_lists(const RowWindow<N>& w
   }
 }
 
-// One row: zeroed, then the three stages over lists of blocks (src/common/block_lists.inl)
-// or, in the wider kernels, of pieces.
+// One row: zeroed, then the three stages over lists.
 template <int N, int n>
 __attribute__((always_inline)) inline void classify_row(const RowWindow<N>& w, int x_begin,
                                                         int x_end, typename O::V tv,
@@ -340,10 +367,7 @@ __attribute__((always_inline)) inline void classify_row(const RowWindow<N>& w, i
   const int last = x_end - W;  // x_end - x_begin >= W
   for (int x = x_begin; x < last; x += W) O::store(out + x, O::zero());
   O::store(out + last, O::zero());
-  if constexpr (O::kPieces > 1)
-    run_piece_lists<N, n>(w, x_begin, last, tv, out);
-  else
-    run_block_lists<N, n>(w, x_begin, block_grid<N>(w, x_begin, last), last, W, tv, out);
+  run_stage_lists<N, n>(w, x_begin, last, tv, out);
 }
 
 #if defined(FASTCORNER_X86_COMPACT_LANES)
@@ -384,12 +408,19 @@ __attribute__((always_inline)) inline void compress_ring_all(const RowWindow<N>&
 // Stage 1 as a mask of candidate lanes. For 9_16, 7_12 and 5_8 the last compares go straight
 // into masks (O::one_of_each_pair_lanes), on port 5 instead of port 0.
 template <int N, int n>
+__attribute__((always_inline)) inline std::uint64_t cardinal_lanes(typename O::V p, typename O::V a,
+                                                                   typename O::V b, typename O::V c,
+                                                                   typename O::V d,
+                                                                   typename O::V tv) {
+  if (n >= 3 * (N / 4)) return O::nonzero_lanes(cardinal_keys<N, n>(p, a, b, c, d, tv));
+  return O::one_of_each_pair_lanes(p, a, b, c, d, tv);
+}
+template <int N, int n>
 __attribute__((always_inline)) inline std::uint64_t cardinal_lanes(const RowWindow<N>& w, int x,
                                                                    typename O::V tv) {
   typename O::V p, a, b, c, d;
   cardinal_inputs<N>(w, x, p, a, b, c, d);
-  if (n >= 3 * (N / 4)) return O::nonzero_lanes(cardinal_keys<N, n>(p, a, b, c, d, tv));
-  return O::one_of_each_pair_lanes(p, a, b, c, d, tv);
+  return cardinal_lanes<N, n>(p, a, b, c, d, tv);
 }
 
 template <int N, int n>
@@ -422,10 +453,14 @@ __attribute__((always_inline)) inline void classify_row_compacted(const RowWindo
       lead = false;
       list(x_begin, cardinal_lanes<N, n>(w, x_begin, tv), (std::uint64_t{1} << (grid - x_begin)) - 1);
     }
-    int x = chunk;
-    for (; x < chunk_end; x += W) list(x, cardinal_lanes<N, n>(w, x, tv), ~std::uint64_t{0});
-    // x is now the first grid block at or past last: the last block owns the lanes from it
-    if (final_chunk) list(last, cardinal_lanes<N, n>(w, last, tv), ~std::uint64_t{0} << (x - last));
+    for_each_cardinal_block<N>(
+        w, chunk, chunk_end, [&](int x, V p, V a, V b, V c, V d) __attribute__((always_inline)) {
+          list(x, cardinal_lanes<N, n>(p, a, b, c, d, tv), ~std::uint64_t{0});
+        });
+    // the last block owns the lanes from the first grid block at or past it
+    const int past_grid = chunk + (chunk_end - chunk + W - 1) / W * W;
+    if (final_chunk)
+      list(last, cardinal_lanes<N, n>(w, last, tv), ~std::uint64_t{0} << (past_grid - last));
     int count = 0;
     for (int i = 0; i < blocks; ++i) {
       const int at = block_at[i];

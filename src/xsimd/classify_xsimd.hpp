@@ -200,7 +200,7 @@ FASTCORNER_XSIMD_INLINE void classify_row(const RowWindow<N>& w, int x_begin, in
   const int last = x_end - lanes;  // x_end - x_begin >= lanes
   for (int x = x_begin; x < last; x += lanes) zero.store_unaligned(out + x);
   zero.store_unaligned(out + last);
-  run_block_lists<N, n>(w, x_begin, x_begin, last, lanes, t, out);
+  run_block_lists<N, n>(w, x_begin, last, lanes, t, out);
 }
 
 // One pixel, straight from the definition: for rows narrower than a block.
