@@ -30,6 +30,7 @@ struct Avx512Ops {
     if (dx > 0) return _mm512_alignr_epi8(_mm512_maskz_alignr_epi64(0xff, after, at, 2), at, dx > 0 ? dx : 1);
     return _mm512_alignr_epi8(at, _mm512_maskz_alignr_epi64(0xff, at, before, 6), dx < 0 ? 16 + dx : 1);
   }
+  enum { kMaskCompares = 1 };
   // "One of each opposite pair brighter (darker)" straight into masks: the compares issue on
   // port 5 and leave port 0, the only one for 512-bit min/max, four operations fewer.
   static std::uint64_t one_of_each_pair_lanes(V p, V a, V b, V c, V d, V tv) {
@@ -55,9 +56,9 @@ struct Avx512Ops {
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(at(0)), _mm512_maskz_extracti64x4_epi64(0xf, v, 0));
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(at(1)), _mm512_maskz_extracti64x4_epi64(0xf, v, 1));
   }
-  // Bit j set iff piece j has a non-zero lane.
-  static unsigned piece_bits(V v) {
-    const std::uint64_t m = _mm512_test_epi8_mask(v, v);
+  // Bit j set iff piece j has a non-zero lane (a set lane).
+  static unsigned lane_piece_bits(std::uint64_t m) {
     return static_cast<unsigned>((m & 0xffffffffu) != 0) | (static_cast<unsigned>((m >> 32) != 0) << 1);
   }
+  static unsigned piece_bits(V v) { return lane_piece_bits(_mm512_test_epi8_mask(v, v)); }
 };

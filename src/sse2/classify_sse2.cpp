@@ -16,6 +16,7 @@ namespace {
 struct O {
   using V = __m128i;
   enum { kLanes = 16, kPieces = 1 };  // stages 2 and 3 on whole blocks
+  enum { kMaskCompares = 0 };        // no mask registers
   // SSE2 has no byte-wise alignr: stage 1 loads x - 3 and x + 3 (shifted is never called).
   enum { kShiftedRows = 0 };
   template <int dx>

@@ -212,12 +212,24 @@ __attribute__((always_inline)) inline typename O::V cardinal_keys(typename O::V 
   // An OR, not a max: only "non-zero" matters, and logic issues on more ports than max.
   return O::bit_or(O::subs(bright_key, O::adds(p, tv)), O::subs(O::subs(p, tv), dark_key));
 }
+// Stage 1 as piece bits (bit j: piece j of the block holds a candidate lane). With mask
+// registers (O::kMaskCompares) the last compares of 9_16, 7_12 and 5_8 go straight into
+// masks, on port 5 instead of port 0, the only one for 512-bit min/max. (Ops is O, as a
+// template parameter so that the kernels without masks need not spell those operations.)
+template <int N, int n, class Ops = O>
+__attribute__((always_inline)) inline unsigned cardinal_pieces(typename O::V p, typename O::V a,
+                                                               typename O::V b, typename O::V c,
+                                                               typename O::V d, typename O::V tv) {
+  if constexpr (Ops::kMaskCompares && n < 3 * (N / 4))
+    return Ops::lane_piece_bits(Ops::one_of_each_pair_lanes(p, a, b, c, d, tv));
+  return O::piece_bits(cardinal_keys<N, n>(p, a, b, c, d, tv));
+}
 template <int N, int n>
-__attribute__((always_inline)) inline typename O::V cardinal_candidates(const RowWindow<N>& w,
-                                                                        int x, typename O::V tv) {
+__attribute__((always_inline)) inline unsigned cardinal_pieces(const RowWindow<N>& w, int x,
+                                                               typename O::V tv) {
   typename O::V p, a, b, c, d;
   cardinal_inputs<N>(w, x, p, a, b, c, d);
-  return cardinal_keys<N, n>(p, a, b, c, d, tv);
+  return cardinal_pieces<N, n>(p, a, b, c, d, tv);
 }
 
 // Stage 2, on the blocks stage 1 let through: a stronger necessary condition per polarity
@@ -292,7 +304,9 @@ __attribute__((always_inline)) inline int block_grid(const RowWindow<N>& w, int 
 // pixels), so each block lists only its pieces that hold a candidate lane. The last step of
 // a list repeats its last piece, which stores the same values again.
 //
-// The caller has zeroed the row: pieces no stage-3 list holds stay 0. Pieces overlap only
+// Stage 1 zeroes each block of the output as it tests it (in the same loop, where the
+// store costs no ALU port; a separate pass was a memset call per row): pieces no stage-3
+// list holds stay 0. Pieces overlap only
 // where the lead or the last block does, and write identical values there; after the bright
 // list every pixel holds its bright strength, after the dark list the larger of the two.
 enum { kChunkBlocks = 128 };
@@ -316,20 +330,20 @@ __attribute__((always_inline)) inline void run_stage_lists(const RowWindow<N>& w
     const bool final_chunk = last - chunk <= kChunkBlocks * W;
     const int chunk_end = final_chunk ? last : chunk + kChunkBlocks * W;
     int candidates = 0;
-    auto list_pieces = [&](int x, V keys) __attribute__((always_inline)) {
-      const unsigned bits = O::piece_bits(keys);
+    auto list_pieces = [&](int x, unsigned bits) __attribute__((always_inline)) {
+      O::store(out + x, O::zero());  // before any stage 3 of the chunk writes here
       for (int j = 0; j < P; ++j) {
         candidate_at[candidates] = x + S * j;
         candidates += (bits >> j) & 1u;
       }
     };
     if (chunk == grid && grid != x_begin)  // the pixels before the grid
-      list_pieces(x_begin, cardinal_candidates<N, n>(w, x_begin, tv));
+      list_pieces(x_begin, cardinal_pieces<N, n>(w, x_begin, tv));
     for_each_cardinal_block<N>(
         w, chunk, chunk_end, [&](int x, V p, V a, V b, V c, V d) __attribute__((always_inline)) {
-          list_pieces(x, cardinal_keys<N, n>(p, a, b, c, d, tv));
+          list_pieces(x, cardinal_pieces<N, n>(p, a, b, c, d, tv));
         });
-    if (final_chunk) list_pieces(last, cardinal_candidates<N, n>(w, last, tv));
+    if (final_chunk) list_pieces(last, cardinal_pieces<N, n>(w, last, tv));
     int brights = 0, darks = 0;
     for (int i = 0; i < candidates; i += P) {
       const Pieces<P> s = step(candidate_at, i, candidates);
@@ -358,16 +372,12 @@ __attribute__((always_inline)) inline void run_stage_lists(const RowWindow<N>& w
   }
 }
 
-// One row: zeroed, then the three stages over lists.
+// One row: the three stages over lists (stage 1 zeroes the row's blocks as it goes).
 template <int N, int n>
 __attribute__((always_inline)) inline void classify_row(const RowWindow<N>& w, int x_begin,
                                                         int x_end, typename O::V tv,
                                                         std::uint8_t* out) {
-  constexpr int W = O::kLanes;
-  const int last = x_end - W;  // x_end - x_begin >= W
-  for (int x = x_begin; x < last; x += W) O::store(out + x, O::zero());
-  O::store(out + last, O::zero());
-  run_stage_lists<N, n>(w, x_begin, last, tv, out);
+  run_stage_lists<N, n>(w, x_begin, x_end - O::kLanes, tv, out);  // x_end - x_begin >= W
 }
 
 #if defined(FASTCORNER_X86_COMPACT_LANES)
