@@ -393,7 +393,7 @@ __attribute__((always_inline)) inline void classify_row(const RowWindow<N>& w, i
 //      wait for them: store forwarding fails across several stores);
 //   D. each listed block's strengths are expanded back to its lanes (zero elsewhere).
 // Lanes past the last candidate in the last step of C hold stale bytes; their results are
-// never expanded. No branch depends on the pixels. The row is zeroed first.
+// never expanded. No branch depends on the pixels. Stage A zeroes each block it tests, before D expands into it.
 //
 // Stage 1 takes the centre row from aligned vectors where it can: an unaligned 64-byte load
 // always splits a cache line, and split loads bound the cardinal test. So the blocks sit on
@@ -441,8 +441,6 @@ __attribute__((always_inline)) inline void classify_row_compacted(const RowWindo
   using V = typename O::V;
   constexpr int W = O::kLanes;
   const int last = x_end - W;  // x_end - x_begin >= W
-  for (int x = x_begin; x < last; x += W) O::store(out + x, O::zero());
-  O::store(out + last, O::zero());
   alignas(64) std::uint8_t stage[N + 1][kStage];  // ring pixels 0 .. N-1, then the centre
   alignas(64) std::uint8_t strength[kStage];
   int block_at[kCompactBlocks + 2];
@@ -454,6 +452,7 @@ __attribute__((always_inline)) inline void classify_row_compacted(const RowWindo
     const int chunk_end = final_chunk ? last : chunk + kCompactBlocks * W;
     int blocks = 0;
     auto list = [&](int x, std::uint64_t lanes, std::uint64_t region) __attribute__((always_inline)) {
+      O::store(out + x, O::zero());
       block_at[blocks] = x;
       block_lanes[blocks] = lanes & region;
       block_region[blocks] = region;
