@@ -393,7 +393,8 @@ __attribute__((always_inline)) inline void classify_row(const RowWindow<N>& w, i
 //      wait for them: store forwarding fails across several stores);
 //   D. each listed block's strengths are expanded back to its lanes (zero elsewhere).
 // Lanes past the last candidate in the last step of C hold stale bytes; their results are
-// never expanded. No branch depends on the pixels. Stage A zeroes each block it tests, before D expands into it.
+// never expanded. No branch depends on the pixels. Stage A zeroes each block it tests,
+// before D expands into it.
 //
 // Stage 1 takes the centre row from aligned vectors where it can: an unaligned 64-byte load
 // always splits a cache line, and split loads bound the cardinal test. So the blocks sit on
