@@ -164,9 +164,13 @@ def bars_table(matrix, baseline):
     for r in rows:
         if r["parts"][1] not in kernels:
             kernels.append(r["parts"][1])
-    ms = {(r["parts"][1], r["parts"][2], r["parts"][4], r["parts"][5]): r["ms"] for r in rows}
+    # Against avx2 through cv::FAST: each case pairs its kernel with cv::FAST in the same
+    # iterations, while two kernels' cases run minutes apart, when a shared machine may be
+    # slower or faster. The ratio of their speed-ups cancels that; raw times are the fallback.
+    speed = {(r["parts"][1], r["parts"][2], r["parts"][4], r["parts"][5]):
+             r["speedup"] if "speedup" in r else 1.0 / r["ms"] for r in rows}
     lines = ["| kernel | 9_16 vs cv::FAST: geomean (worst) | 7_12 vs cv::FAST, times only | "
-             "5_8 vs cv::FAST, times only | 9_16 time of avx2 / this kernel |",
+             "5_8 vs cv::FAST, times only | 9_16 speed vs avx2 |",
              "|---|---:|---:|---:|---:|"]
     for k in kernels:
         cells = []
@@ -174,8 +178,8 @@ def bars_table(matrix, baseline):
             values = [r[key] for r in rows if r["parts"][1] == k and r["parts"][2] == pattern and key in r]
             g = geomean(values)
             cells.append(f"{g:.2f}x ({min(values):.2f}x)" if g else "-")
-        vs_avx2 = [ms[("avx2", "9_16", ph, sz)] / v for (kk, pat, ph, sz), v in ms.items()
-                   if kk == k and pat == "9_16" and ("avx2", "9_16", ph, sz) in ms]
+        vs_avx2 = [v / speed[("avx2", "9_16", ph, sz)] for (kk, pat, ph, sz), v in speed.items()
+                   if kk == k and pat == "9_16" and ("avx2", "9_16", ph, sz) in speed]
         g = geomean(vs_avx2)
         cells.append(f"{g:.2f}" if g else "-")
         lines.append(f"| {k} | " + " | ".join(cells) + " |")
@@ -312,7 +316,10 @@ def main():
                "their own size and at 1920x1080: geometric mean (and worst frame) of cv::FAST "
                "time / kernel time (9_16 only where the keypoints are identical; 7_12 and 5_8 "
                "times only, since OpenCV's results are wrong there, SPEC section 7), and the "
-               "time of the avx2 kernel over this kernel's (above 1: faster than avx2).", ""]
+               "speed against the avx2 kernel (above 1: faster than avx2), as the geometric "
+               "mean of this kernel's speed-up over cv::FAST divided by avx2's, frame by "
+               "frame: each speed-up is paired in its own iterations, while two kernels' cases "
+               "run minutes apart on a machine that may be shared.", ""]
         md += bars_table(by_family["matrix"], by_family.get("baseline", [])) + [""]
     if "baseline" in by_family:
         md += ["### sse2 kernel vs cv::FAST's SSE2 path (cv::setUseOptimized(false))", ""]

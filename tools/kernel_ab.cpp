@@ -1,0 +1,148 @@
+// kernel_ab: one hand-written x86 kernel of two revisions, timed in the same process,
+// alternating frame by frame, so that a shared machine's bursts of load slow both alike.
+// Built and run by scripts/kernel-ab.sh, which compiles the old revision's kernel under the
+// entry name classify_band_old and links it beside the current library.
+//
+//   kernel_ab KERNEL ITERATIONS IMAGE...     KERNEL: sse2, avx2, avx512, avx512-vbmi2
+//
+// The kernel alone (strength map of every row band, no NMS, no output): 9_16 at t = 20, or
+// 5_8 with FASTCORNER_AB_PATTERN=5_8. Each photograph at its own size and resampled to
+// 1920x1080; per frame, the first quartile of each side's per-frame times and their ratio,
+// then the geometric mean of the ratios. The two strength maps must be identical.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "gray_image.hpp"
+#include "src/core/kernel.hpp"
+#include "src/core/patterns.hpp"
+
+namespace fastcorner {
+#define FASTCORNER_AB_ENTRIES(isa)                        \
+  namespace isa {                                         \
+  void classify_band(const detail::BandJob& job);         \
+  void classify_band_old(const detail::BandJob& job);     \
+  }
+FASTCORNER_AB_ENTRIES(sse2)
+FASTCORNER_AB_ENTRIES(avx2)
+FASTCORNER_AB_ENTRIES(avx512)
+FASTCORNER_AB_ENTRIES(avx512_vbmi2)
+#undef FASTCORNER_AB_ENTRIES
+}  // namespace fastcorner
+
+namespace {
+
+using Entry = void (*)(const fastcorner::detail::BandJob&);
+
+// Bilinear, pixel centres aligned: the same frames as the benchmark's resampled sizes.
+fctools::Gray resample(const fctools::Gray& s, int width, int height) {
+  fctools::Gray o;
+  o.width = width;
+  o.height = height;
+  o.pixels.resize(static_cast<std::size_t>(width) * height);
+  const double sx = double(s.width) / width, sy = double(s.height) / height;
+  for (int y = 0; y < height; ++y) {
+    const double fy = std::clamp((y + 0.5) * sy - 0.5, 0.0, s.height - 1.0);
+    const int y0 = int(fy), y1 = std::min(y0 + 1, s.height - 1);
+    const double wy = fy - y0;
+    for (int x = 0; x < width; ++x) {
+      const double fx = std::clamp((x + 0.5) * sx - 0.5, 0.0, s.width - 1.0);
+      const int x0 = int(fx), x1 = std::min(x0 + 1, s.width - 1);
+      const double wx = fx - x0;
+      const double top = s.at(x0, y0) + wx * (s.at(x1, y0) - s.at(x0, y0));
+      const double bottom = s.at(x0, y1) + wx * (s.at(x1, y1) - s.at(x0, y1));
+      o.pixels[static_cast<std::size_t>(y) * width + x] =
+          static_cast<std::uint8_t>(std::lround(top + wy * (bottom - top)));
+    }
+  }
+  return o;
+}
+
+// Seconds for the whole frame, band by band into `map` (16 rows, as the detector does).
+double run_frame(Entry entry, fastcorner::detail::BandJob job, std::vector<std::uint8_t>& map,
+                 int height) {
+  job.strength = map.data() + 64;
+  const auto start = std::chrono::steady_clock::now();
+  for (int y = job.radius; y < height - job.radius; y += 16) {
+    job.y_begin = y;
+    job.y_end = std::min(y + 16, height - job.radius);
+    entry(job);
+  }
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+double first_quartile(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 4];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 4) {
+    std::fprintf(stderr, "usage: kernel_ab KERNEL ITERATIONS IMAGE...\n");
+    return 2;
+  }
+  const std::string kernel = argv[1];
+  const int iterations = std::max(4, std::atoi(argv[2]));
+  Entry old_entry = nullptr, new_entry = nullptr;
+  if (kernel == "sse2") old_entry = fastcorner::sse2::classify_band_old, new_entry = fastcorner::sse2::classify_band;
+  if (kernel == "avx2") old_entry = fastcorner::avx2::classify_band_old, new_entry = fastcorner::avx2::classify_band;
+  if (kernel == "avx512") old_entry = fastcorner::avx512::classify_band_old, new_entry = fastcorner::avx512::classify_band;
+  if (kernel == "avx512-vbmi2")
+    old_entry = fastcorner::avx512_vbmi2::classify_band_old, new_entry = fastcorner::avx512_vbmi2::classify_band;
+  if (old_entry == nullptr) {
+    std::fprintf(stderr, "kernel_ab: unknown kernel '%s'\n", kernel.c_str());
+    return 2;
+  }
+  const char* pattern_name = std::getenv("FASTCORNER_AB_PATTERN");
+  const bool p5_8 = pattern_name != nullptr && std::string(pattern_name) == "5_8";
+  const fastcorner::Pattern pattern = p5_8 ? fastcorner::Pattern::p5_8 : fastcorner::Pattern::p9_16;
+  std::printf("%s, %s, t = 20, kernel alone; first quartile of %d frames (a quarter of that at 1920x1080)\n",
+              kernel.c_str(), p5_8 ? "5_8" : "9_16", iterations);
+  double log_sum = 0;
+  int frames = 0, mismatches = 0;
+  for (int resampled = 0; resampled < 2; ++resampled) {
+    for (int i = 3; i < argc; ++i) {
+      fctools::Gray image;
+      std::string error;
+      if (!fctools::load_gray(argv[i], image, error)) {
+        std::fprintf(stderr, "kernel_ab: %s: %s\n", argv[i], error.c_str());
+        return 1;
+      }
+      if (resampled) image = resample(image, 1920, 1080);
+      fastcorner::detail::BandJob job;
+      fastcorner::detail::set_job_geometry(pattern, image.width, job);
+      job.image = image.pixels.data();
+      job.stride = image.width;
+      job.width = image.width;
+      job.height = image.height;
+      job.t_strict = 20;
+      job.strength_stride = (image.width + 63) & ~63;
+      std::vector<std::uint8_t> old_map(16 * job.strength_stride + 128), new_map(old_map.size());
+      std::vector<double> old_times, new_times;
+      const int n = resampled ? std::max(4, iterations / 4) : iterations;
+      for (int k = 0; k < n; ++k) {  // each goes first every other time
+        if (k % 2 == 0) old_times.push_back(run_frame(old_entry, job, old_map, image.height));
+        new_times.push_back(run_frame(new_entry, job, new_map, image.height));
+        if (k % 2 != 0) old_times.push_back(run_frame(old_entry, job, old_map, image.height));
+      }
+      const bool same = std::memcmp(old_map.data(), new_map.data(), old_map.size()) == 0;
+      mismatches += !same;
+      const double old_s = first_quartile(old_times), new_s = first_quartile(new_times);
+      log_sum += std::log(new_s / old_s);
+      ++frames;
+      const char* slash = std::strrchr(argv[i], '/');
+      std::printf("%-18s %4dx%-4d old %.4f ms  new %.4f ms  new/old %.3f%s\n", slash ? slash + 1 : argv[i],
+                  image.width, image.height, old_s * 1e3, new_s * 1e3, new_s / old_s,
+                  same ? "" : "  MAPS DIFFER");
+    }
+  }
+  std::printf("geometric mean new/old %.3f over %d frames\n", std::exp(log_sum / frames), frames);
+  return mismatches == 0 ? 0 : 1;
+}
