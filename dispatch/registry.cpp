@@ -136,8 +136,9 @@ const KernelEntry kRegistry[] = {
     // Priority on x86 as measured (docs/kernels-x86.md): avx2 first. 512-bit byte min/max
     // issue on one port of the Intel cores that have AVX-512, against two for 256 bits, so
     // the AVX-512 kernels do the same work per cycle on 64-pixel blocks that pass the
-    // pre-tests more often; on the photographs they came out 3 to 6% slower than avx2 (and
-    // avx512-vbmi2 1.02 of it after the fourth session: inside the spread between runs).
+    // pre-tests more often; on the photographs they came out 3 to 6% slower than avx2, and
+    // in the fifth session avx512-vbmi2 0.97 to 1.12 of its speed over four runs (faster at
+    // the photographs' own size, not at 1920x1080): inside the spread between runs.
     {"avx2", "x86 AVX2, 32 pixels per step", kAvx2, has_avx2, true},
     {"avx512-vbmi2", "x86 AVX-512 VBMI2, 64 pixels per step, candidate lanes compacted",
      kAvx512Vbmi2, has_avx512vbmi2, true},

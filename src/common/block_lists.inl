@@ -18,11 +18,10 @@
 //
 // Blocks are at x_begin, x_begin + lanes, ..., and the last one at `last` = x_end - lanes,
 // shifted back to end exactly at x_end (it recomputes a few pixels and never reads outside
-// the view). The caller has zeroed [x_begin, x_end) of the
-// row: blocks no stage-3 list holds stay 0. Overlapping blocks write identical values, so
-// the order of their stores does not matter: after the bright list every pixel holds its
-// bright strength (0 where no lane of its block passed), after the dark list the larger of
-// the two.
+// the view). The caller has zeroed [x_begin, x_end) of the row: blocks no stage-3 list
+// holds stay 0. Overlapping blocks write identical values, so the order of their stores
+// does not matter: after the bright list every pixel holds its bright strength (0 where no
+// lane of its block passed), after the dark list the larger of the two.
 enum { kChunkBlocks = 128 };
 
 template <int N, int n, class Window, class Threshold>

@@ -308,9 +308,9 @@ __attribute__((always_inline)) inline int block_grid(const RowWindow<N>& w, int 
 // store costs no ALU port; a separate pass was a memset call per row, 6% of the avx2
 // kernel's time), except in SSE2, whose 16-byte stores are four per 64 bytes of memset
 // (1.5% slower in the loop; classify_row zeroes the row first there): pieces no stage-3
-// list holds stay 0. Pieces overlap only
-// where the lead or the last block does, and write identical values there; after the bright
-// list every pixel holds its bright strength, after the dark list the larger of the two.
+// list holds stay 0. Pieces overlap only where the lead or the last block does, and write
+// identical values there; after the bright list every pixel holds its bright strength,
+// after the dark list the larger of the two.
 enum { kChunkBlocks = 128 };
 constexpr bool kZeroInStage1 = O::kLanes >= 32;
 
@@ -462,7 +462,7 @@ __attribute__((always_inline)) inline void classify_row_compacted(const RowWindo
     const int chunk_end = final_chunk ? last : chunk + kCompactBlocks * W;
     int blocks = 0;
     auto list = [&](int x, std::uint64_t lanes, std::uint64_t region) __attribute__((always_inline)) {
-      O::store(out + x, O::zero());
+      O::store(out + x, O::zero());  // the row's zeroes, before D expands into the block
       block_at[blocks] = x;
       block_lanes[blocks] = lanes & region;
       block_region[blocks] = region;
