@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# The thread pool and the row bands under ThreadSanitizer: tests/test_threads (every kernel,
+# The thread pool and the row bands under ThreadSanitizer: tests/test_threads (kernels,
 # 1 to 8 threads, bands planned and guided, the pool kept across frames) in a build of the
 # library and that test with -fsanitize=thread. A data race or a lock-order problem is
-# reported and fails the step (halt_on_error). Randomised parts at a tenth of their counts,
-# as in the other sanitizer step: TSan runs the kernels ten times slower.
+# reported and fails the step (halt_on_error). The threading is the same for every kernel,
+# so three stand for all: scalar, the default avx2, and avx512-vbmi2 (the largest per-band
+# state); randomised parts at a tenth of their counts, as in the other sanitizer step.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS=-fsanitize=thread \
@@ -11,4 +12,5 @@ cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS=-fs
   -DFASTCORNER_BUILD_TOOLS=OFF >/dev/null
 cmake --build build-tsan -j"$(nproc)" --target test_threads
 TSAN_OPTIONS=halt_on_error=1 FASTCORNER_TEST_SCALE=${FASTCORNER_TEST_SCALE:-0.1} \
-  build-tsan/tests/test_threads --gtest_brief=1
+  build-tsan/tests/test_threads --gtest_brief=1 \
+  --gtest_filter='*/scalar:*/avx2:*/avx512_vbmi2:GuidedBands.*'
