@@ -137,7 +137,7 @@ const KernelEntry kRegistry[] = {
     // issue on one port of the Intel cores that have AVX-512, against two for 256 bits, so
     // the AVX-512 kernels do the same work per cycle on 64-pixel blocks that pass the
     // pre-tests more often; on the photographs they came out 3 to 6% slower than avx2, and
-    // in the fifth session avx512-vbmi2 0.97 to 1.12 of its speed over four runs (faster at
+    // in the fifth session avx512-vbmi2 0.97 to 1.12 of its speed over five runs (faster at
     // the photographs' own size, not at 1920x1080): inside the spread between runs.
     {"avx2", "x86 AVX2, 32 pixels per step", kAvx2, has_avx2, true},
     {"avx512-vbmi2", "x86 AVX-512 VBMI2, 64 pixels per step, candidate lanes compacted",
