@@ -166,9 +166,23 @@ def bars_table(matrix, baseline):
             kernels.append(r["parts"][1])
     # Against avx2 through cv::FAST: each case pairs its kernel with cv::FAST in the same
     # iterations, while two kernels' cases run minutes apart, when a shared machine may be
-    # slower or faster. The ratio of their speed-ups cancels that; raw times are the fallback.
-    speed = {(r["parts"][1], r["parts"][2], r["parts"][4], r["parts"][5]):
-             r["speedup"] if "speedup" in r else 1.0 / r["ms"] for r in rows}
+    # slower or faster. The ratio of their speed-ups cancels that; where either has none
+    # (keypoints differ), the ratio of the raw times stands in.
+    key = lambda r: (r["parts"][1], r["parts"][2], r["parts"][4], r["parts"][5])
+    ms = {key(r): r["ms"] for r in rows}
+    speedup = {key(r): r["speedup"] for r in rows if "speedup" in r}
+
+    def vs_avx2_of(k):
+        out = []
+        for (kk, pat, ph, sz), t in ms.items():
+            base = ("avx2", "9_16", ph, sz)
+            if kk != k or pat != "9_16" or base not in ms:
+                continue
+            mine = (kk, pat, ph, sz)
+            out.append(speedup[mine] / speedup[base] if mine in speedup and base in speedup
+                       else ms[base] / t)
+        return out
+
     lines = ["| kernel | 9_16 vs cv::FAST: geomean (worst) | 7_12 vs cv::FAST, times only | "
              "5_8 vs cv::FAST, times only | 9_16 speed vs avx2 |",
              "|---|---:|---:|---:|---:|"]
@@ -178,9 +192,7 @@ def bars_table(matrix, baseline):
             values = [r[key] for r in rows if r["parts"][1] == k and r["parts"][2] == pattern and key in r]
             g = geomean(values)
             cells.append(f"{g:.2f}x ({min(values):.2f}x)" if g else "-")
-        vs_avx2 = [v / speed[("avx2", "9_16", ph, sz)] for (kk, pat, ph, sz), v in speed.items()
-                   if kk == k and pat == "9_16" and ("avx2", "9_16", ph, sz) in speed]
-        g = geomean(vs_avx2)
+        g = geomean(vs_avx2_of(k))
         cells.append(f"{g:.2f}" if g else "-")
         lines.append(f"| {k} | " + " | ".join(cells) + " |")
     base = [r["speedup"] for r in baseline if frames(r["parts"][3]) and "speedup" in r]
