@@ -16,7 +16,7 @@
 # revisions' strength maps differ on any frame.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-[ $# -ge 1 ] || { sed -n '2,17p' "$0"; exit 2; }
+[ $# -ge 1 ] || { sed -n '2,16p' "$0"; exit 2; }
 rev=$1
 shift
 [ $# -ge 1 ] || set -- avx2
@@ -35,7 +35,8 @@ ln -s "$PWD/dispatch" "$old/dispatch"
 ln -s "$PWD/src/core" "$old/src/core"
 compile_old() {  # FLAGS... SOURCE OBJECT
   local n=$#
-  g++ -O3 -DNDEBUG -fPIC -fno-lto -fno-exceptions -std=c++17 -Dclassify_band=classify_band_old "${@:1:n-2}" \
+  "${CXX:-g++}" -O3 -DNDEBUG -fPIC -fno-lto -fno-exceptions -std=c++17 \
+    -Dclassify_band=classify_band_old "${@:1:n-2}" \
     -c "$old/${*:n-1:1}" -o "$old/${*:n:1}"
 }
 compile_old -msse2 src/sse2/classify_sse2.cpp sse2.o
@@ -43,7 +44,7 @@ compile_old -mavx2 src/avx2/classify_avx2.cpp avx2.o
 compile_old -mavx512f -mavx512bw src/avx512/classify_avx512.cpp avx512.o
 compile_old -mavx512f -mavx512bw -mavx512vbmi2 -mpopcnt src/avx512/classify_avx512_vbmi2.cpp vbmi2.o
 
-g++ -O2 -std=c++17 -I. -Itools -Iinclude tools/kernel_ab.cpp "$old"/*.o \
+"${CXX:-g++}" -O2 -std=c++17 -I. -Itools -Iinclude tools/kernel_ab.cpp "$old"/*.o \
   "$build/tools/libfastcorner_tools_common.a" "$build/cli/libfastcorner_imageio.a" \
   "$build/libfastcorner.a" -lpthread -o "$build/kernel_ab"
 status=0
