@@ -56,9 +56,10 @@ struct Avx512Ops {
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(at(0)), _mm512_maskz_extracti64x4_epi64(0xf, v, 0));
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(at(1)), _mm512_maskz_extracti64x4_epi64(0xf, v, 1));
   }
-  // Bit j set iff piece j has a non-zero lane (a set lane).
+  static std::uint64_t nonzero_lanes(V v) { return _mm512_test_epi8_mask(v, v); }
+  // Bit j set iff piece j has a set lane (a non-zero lane).
   static unsigned lane_piece_bits(std::uint64_t m) {
     return static_cast<unsigned>((m & 0xffffffffu) != 0) | (static_cast<unsigned>((m >> 32) != 0) << 1);
   }
-  static unsigned piece_bits(V v) { return lane_piece_bits(_mm512_test_epi8_mask(v, v)); }
+  static unsigned piece_bits(V v) { return lane_piece_bits(nonzero_lanes(v)); }
 };

@@ -18,7 +18,6 @@ namespace {
 
 // Lane compaction on top: a bit per lane, the selected lanes packed to the bottom and back.
 struct O : Avx512Ops {
-  static std::uint64_t nonzero_lanes(V v) { return _mm512_test_epi8_mask(v, v); }
   static V compress(std::uint64_t lanes, V v) { return _mm512_maskz_compress_epi8(lanes, v); }
   static V expand(std::uint64_t lanes, V v) { return _mm512_maskz_expand_epi8(lanes, v); }
   static int count(std::uint64_t lanes) { return static_cast<int>(_mm_popcnt_u64(lanes)); }

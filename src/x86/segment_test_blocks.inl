@@ -212,16 +212,26 @@ __attribute__((always_inline)) inline typename O::V cardinal_keys(typename O::V 
   // An OR, not a max: only "non-zero" matters, and logic issues on more ports than max.
   return O::bit_or(O::subs(bright_key, O::adds(p, tv)), O::subs(O::subs(p, tv), dark_key));
 }
-// Stage 1 as piece bits (bit j: piece j of the block holds a candidate lane). With mask
-// registers (O::kMaskCompares) the last compares of 9_16, 7_12 and 5_8 go straight into
-// masks, on port 5 instead of port 0, the only one for 512-bit min/max. (Ops is O, as a
-// template parameter so that the kernels without masks need not spell those operations.)
+// Stage 1 as a mask of candidate lanes, in the kernels with mask registers
+// (O::kMaskCompares): for 9_16, 7_12 and 5_8 the last compares go straight into masks
+// (O::one_of_each_pair_lanes), on port 5 instead of port 0, the only one for 512-bit
+// min/max. (Ops is O, as a template parameter so that the kernels without masks need not
+// spell those operations.)
+template <int N, int n, class Ops = O>
+__attribute__((always_inline)) inline std::uint64_t cardinal_lanes(typename O::V p, typename O::V a,
+                                                                   typename O::V b, typename O::V c,
+                                                                   typename O::V d,
+                                                                   typename O::V tv) {
+  if (n >= 3 * (N / 4)) return Ops::nonzero_lanes(cardinal_keys<N, n>(p, a, b, c, d, tv));
+  return Ops::one_of_each_pair_lanes(p, a, b, c, d, tv);
+}
+// Stage 1 as piece bits (bit j: piece j of the block holds a candidate lane).
 template <int N, int n, class Ops = O>
 __attribute__((always_inline)) inline unsigned cardinal_pieces(typename O::V p, typename O::V a,
                                                                typename O::V b, typename O::V c,
                                                                typename O::V d, typename O::V tv) {
-  if constexpr (Ops::kMaskCompares && n < 3 * (N / 4))
-    return Ops::lane_piece_bits(Ops::one_of_each_pair_lanes(p, a, b, c, d, tv));
+  if constexpr (Ops::kMaskCompares)
+    return Ops::lane_piece_bits(cardinal_lanes<N, n, Ops>(p, a, b, c, d, tv));
   return O::piece_bits(cardinal_keys<N, n>(p, a, b, c, d, tv));
 }
 template <int N, int n>
@@ -425,16 +435,7 @@ __attribute__((always_inline)) inline void compress_ring_all(const RowWindow<N>&
   ((O::store(stage[k] + at, O::compress(lanes, load_ring<N, k>(w, x)))), ...);
 }
 
-// Stage 1 as a mask of candidate lanes. For 9_16, 7_12 and 5_8 the last compares go straight
-// into masks (O::one_of_each_pair_lanes), on port 5 instead of port 0.
-template <int N, int n>
-__attribute__((always_inline)) inline std::uint64_t cardinal_lanes(typename O::V p, typename O::V a,
-                                                                   typename O::V b, typename O::V c,
-                                                                   typename O::V d,
-                                                                   typename O::V tv) {
-  if (n >= 3 * (N / 4)) return O::nonzero_lanes(cardinal_keys<N, n>(p, a, b, c, d, tv));
-  return O::one_of_each_pair_lanes(p, a, b, c, d, tv);
-}
+// Stage 1 of one block (the first and the last of a row) as a mask of candidate lanes.
 template <int N, int n>
 __attribute__((always_inline)) inline std::uint64_t cardinal_lanes(const RowWindow<N>& w, int x,
                                                                    typename O::V tv) {
