@@ -25,7 +25,7 @@ git diff --quiet "$rev" -- src/core/kernel.hpp ||
 build=${FASTCORNER_AB_BUILD:-build-ab}
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DFASTCORNER_BUILD_TESTS=OFF \
   -DFASTCORNER_BUILD_BENCH=OFF >/dev/null
-cmake --build "$build" -j2 --target fastcorner fastcorner_imageio fastcorner_tools_common >/dev/null
+cmake --build "$build" -j2 --target fastcorner fastcorner_imageio >/dev/null
 
 old="$build/kernel-ab-old"
 rm -rf "$old"
@@ -44,9 +44,9 @@ compile_old -mavx2 src/avx2/classify_avx2.cpp avx2.o
 compile_old -mavx512f -mavx512bw src/avx512/classify_avx512.cpp avx512.o
 compile_old -mavx512f -mavx512bw -mavx512vbmi2 -mpopcnt src/avx512/classify_avx512_vbmi2.cpp vbmi2.o
 
-"${CXX:-g++}" -O2 -std=c++17 -I. -Itools -Iinclude tools/kernel_ab.cpp "$old"/*.o \
-  "$build/tools/libfastcorner_tools_common.a" "$build/cli/libfastcorner_imageio.a" \
-  "$build/libfastcorner.a" -lpthread -o "$build/kernel_ab"
+"${CXX:-g++}" -O2 -std=c++17 -I. -Iinclude -DFASTCORNER_BENCH_IMAGEIO tools/kernel_ab.cpp \
+  bench/photographs.cpp "$old"/*.o "$build/cli/libfastcorner_imageio.a" "$build/libfastcorner.a" \
+  -lpthread -o "$build/kernel_ab"
 status=0
 for kernel in "$@"; do
   "$build/kernel_ab" "$kernel" "${FASTCORNER_AB_ITERATIONS:-400}" data/*.png || status=1

@@ -7,7 +7,8 @@
 //
 // The kernel alone (strength map of every row band, no NMS, no output): 9_16 at t = 20, or
 // 5_8 with FASTCORNER_AB_PATTERN=5_8. Each photograph at its own size and resampled to
-// 1920x1080; per frame, the first quartile of each side's per-frame times and their ratio,
+// 1920x1080 by the benchmark's own code (bench/photographs.cpp), so the frames are the
+// harness's; per frame, the first quartile of each side's per-frame times and their ratio,
 // then the geometric mean of the ratios. The two strength maps must be identical.
 #include <algorithm>
 #include <chrono>
@@ -18,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "gray_image.hpp"
+#include "bench/photographs.hpp"
 #include "src/core/kernel.hpp"
 #include "src/core/patterns.hpp"
 
@@ -38,30 +39,6 @@ FASTCORNER_AB_ENTRIES(avx512_vbmi2)
 namespace {
 
 using Entry = void (*)(const fastcorner::detail::BandJob&);
-
-// Bilinear, pixel centres aligned: the same frames as the benchmark's resampled sizes.
-fctools::Gray resample(const fctools::Gray& s, int width, int height) {
-  fctools::Gray o;
-  o.width = width;
-  o.height = height;
-  o.pixels.resize(static_cast<std::size_t>(width) * height);
-  const double sx = double(s.width) / width, sy = double(s.height) / height;
-  for (int y = 0; y < height; ++y) {
-    const double fy = std::clamp((y + 0.5) * sy - 0.5, 0.0, s.height - 1.0);
-    const int y0 = int(fy), y1 = std::min(y0 + 1, s.height - 1);
-    const double wy = fy - y0;
-    for (int x = 0; x < width; ++x) {
-      const double fx = std::clamp((x + 0.5) * sx - 0.5, 0.0, s.width - 1.0);
-      const int x0 = int(fx), x1 = std::min(x0 + 1, s.width - 1);
-      const double wx = fx - x0;
-      const double top = s.at(x0, y0) + wx * (s.at(x1, y0) - s.at(x0, y0));
-      const double bottom = s.at(x0, y1) + wx * (s.at(x1, y1) - s.at(x0, y1));
-      o.pixels[static_cast<std::size_t>(y) * width + x] =
-          static_cast<std::uint8_t>(std::lround(top + wy * (bottom - top)));
-    }
-  }
-  return o;
-}
 
 // Seconds for the whole frame, band by band into `map` (16 rows, as the detector does).
 double run_frame(Entry entry, fastcorner::detail::BandJob job, std::vector<std::uint8_t>& map,
@@ -109,13 +86,13 @@ int main(int argc, char** argv) {
   int frames = 0, mismatches = 0;
   for (int resampled = 0; resampled < 2; ++resampled) {
     for (int i = 3; i < argc; ++i) {
-      fctools::Gray image;
+      fastcorner_bench::Frame image;
       std::string error;
-      if (!fctools::load_gray(argv[i], image, error)) {
+      if (!fastcorner_bench::load_gray_file(argv[i], image, error)) {
         std::fprintf(stderr, "kernel_ab: %s: %s\n", argv[i], error.c_str());
         return 1;
       }
-      if (resampled) image = resample(image, 1920, 1080);
+      if (resampled) image = fastcorner_bench::resample(image, 1920, 1080);
       fastcorner::detail::BandJob job;
       fastcorner::detail::set_job_geometry(pattern, image.width, job);
       job.image = image.pixels.data();
