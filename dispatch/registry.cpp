@@ -19,7 +19,9 @@ bool always() { return true; }
 bool has_sse2() { return cpu_features().sse2; }
 bool has_avx2() { return cpu_features().avx2; }
 bool has_avx512bw() { return cpu_features().avx512bw; }
-bool has_avx512vbmi2() { return cpu_features().avx512vbmi2 && cpu_features().popcnt; }
+bool has_avx512vbmi2() {  // VBMI for vpermb, VBMI2 for byte compress and expand
+  return cpu_features().avx512vbmi && cpu_features().avx512vbmi2 && cpu_features().popcnt;
+}
 bool has_neon() { return cpu_features().neon; }
 
 

@@ -42,7 +42,7 @@ compile_old() {  # FLAGS... SOURCE OBJECT
 compile_old -msse2 src/sse2/classify_sse2.cpp sse2.o
 compile_old -mavx2 src/avx2/classify_avx2.cpp avx2.o
 compile_old -mavx512f -mavx512bw src/avx512/classify_avx512.cpp avx512.o
-compile_old -mavx512f -mavx512bw -mavx512vbmi2 -mpopcnt src/avx512/classify_avx512_vbmi2.cpp vbmi2.o
+compile_old -mavx512f -mavx512bw -mavx512vbmi -mavx512vbmi2 -mpopcnt src/avx512/classify_avx512_vbmi2.cpp vbmi2.o
 
 "${CXX:-g++}" -O2 -std=c++17 -I. -Iinclude -DFASTCORNER_BENCH_IMAGEIO tools/kernel_ab.cpp \
   bench/photographs.cpp "$old"/*.o "$build/cli/libfastcorner_imageio.a" "$build/libfastcorner.a" \

@@ -14,16 +14,17 @@ if(FASTCORNER_X86)
       message(WARNING "fastcorner: the compiler cannot build AVX-512BW code; the avx512 kernel is left out")
     endif()
   endif()
-  # The same with lane compaction (VBMI2 byte compress/expand, and POPCNT): the dispatcher
-  # checks both CPUID bits.
+  # The same with lane compaction (VBMI2 byte compress/expand, VBMI byte permutes, and
+  # POPCNT): the dispatcher checks all three CPUID bits.
   option(FASTCORNER_WITH_AVX512_VBMI2 "Build the hand-written AVX-512 VBMI2 kernel" ON)
   if(FASTCORNER_WITH_AVX512_VBMI2)
-    fastcorner_probe(FASTCORNER_AVX512_VBMI2_COMPILES FLAGS -mavx512f -mavx512bw -mavx512vbmi2 -mpopcnt CODE "
+    fastcorner_probe(FASTCORNER_AVX512_VBMI2_COMPILES FLAGS -mavx512f -mavx512bw -mavx512vbmi -mavx512vbmi2 -mpopcnt CODE "
       #include <immintrin.h>
       int main() { if (_mm_popcnt_u64(_mm512_test_epi8_mask(_mm512_maskz_compress_epi8(5, _mm512_set1_epi8(3)),
-                                                            _mm512_set1_epi8(1)))) {} }")
+                                                            _mm512_permutexvar_epi8(_mm512_set1_epi8(1),
+                                                                                    _mm512_set1_epi8(2))))) {} }")
     if(FASTCORNER_AVX512_VBMI2_COMPILES)
-      fastcorner_add_kernel(NAME avx512_vbmi2 FLAGS -mavx512f -mavx512bw -mavx512vbmi2 -mpopcnt
+      fastcorner_add_kernel(NAME avx512_vbmi2 FLAGS -mavx512f -mavx512bw -mavx512vbmi -mavx512vbmi2 -mpopcnt
                             SOURCES classify_avx512_vbmi2.cpp)
     else()
       message(WARNING "fastcorner: the compiler cannot build AVX-512 VBMI2 code; the avx512-vbmi2 kernel is left out")

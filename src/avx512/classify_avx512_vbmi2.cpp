@@ -19,6 +19,20 @@ namespace {
 // Lane compaction on top: a bit per lane, the selected lanes packed to the bottom and back.
 struct O : Avx512Ops {
   static V compress(std::uint64_t lanes, V v) { return _mm512_maskz_compress_epi8(lanes, v); }
+  // The block lane of each candidate j at lane (fill + j) % 64: compressed, then rotated.
+  static V rotated_index(std::uint64_t lanes, int fill) {
+    const V identity = _mm512_set_epi8(63, 62, 61, 60, 59, 58, 57, 56, 55, 54, 53, 52, 51, 50, 49, 48,
+                                       47, 46, 45, 44, 43, 42, 41, 40, 39, 38, 37, 36, 35, 34, 33, 32,
+                                       31, 30, 29, 28, 27, 26, 25, 24, 23, 22, 21, 20, 19, 18, 17, 16,
+                                       15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0);
+    const V packed = _mm512_maskz_compress_epi8(lanes, identity);
+    const V back = _mm512_sub_epi8(identity, _mm512_set1_epi8(static_cast<char>(fill)));
+    return _mm512_maskz_permutexvar_epi8(~std::uint64_t{0}, back, packed);  // indices mod 64
+  }
+  static V gather_lanes(V from, V v) { return _mm512_maskz_permutexvar_epi8(~std::uint64_t{0}, from, v); }
+  static V merge_lanes(V into, std::uint64_t where, V from, V v) {
+    return _mm512_mask_permutexvar_epi8(into, where, from, v);
+  }
   static V expand(std::uint64_t lanes, V v) { return _mm512_maskz_expand_epi8(lanes, v); }
   static int count(std::uint64_t lanes) { return static_cast<int>(_mm_popcnt_u64(lanes)); }
   static void store_lanes(std::uint8_t* p, std::uint64_t lanes, V v) { _mm512_mask_storeu_epi8(p, lanes, v); }

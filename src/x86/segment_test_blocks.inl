@@ -405,15 +405,18 @@ __attribute__((always_inline)) inline void classify_row(const RowWindow<N>& w, i
 // while only 4 to 23% of the pixels do, so an exact test per block spends most of its work
 // on lanes that cannot be corners. Here, per chunk of blocks:
 //   A. stage 1 per block gives the mask of candidate lanes; blocks with any are listed;
-//   B. the centre and ring pixels of the candidates are compressed into dense staging rows
-//      (compress issues on another port than the min/max of the exact test);
+//   B. the centre and ring pixels of the candidates are packed into dense staging rows, 64
+//      to a line: one byte compress per block packs the candidates' lane numbers, and one
+//      masked byte permute (vpermb, one uop) per vector merges the candidates into the line
+//      being filled, held in a register; a full line is stored aligned and the candidates
+//      that did not fit start the next one. (A compress per vector costs two cycles, and a
+//      store at the candidate count splits a cache line: kernel-ab 0.92 of that.)
 //   C. the exact strength of both polarities runs on the staging rows, 64 candidates a step,
-//      once the whole chunk is staged (a load right after the compresses that wrote it would
-//      wait for them: store forwarding fails across several stores);
+//      once the whole chunk is staged;
 //   D. each listed block's strengths are expanded back to its lanes (zero elsewhere).
 // Lanes past the last candidate in the last step of C hold stale bytes; their results are
-// never expanded. No branch depends on the pixels. Stage A zeroes each block it tests,
-// before D expands into it.
+// never expanded. The one branch that depends on the pixels is "the line is full", once per
+// 64 candidates. Stage A zeroes each block it tests, before D expands into it.
 //
 // Stage 1 takes the centre row from aligned vectors where it can: an unaligned 64-byte load
 // always splits a cache line, and split loads bound the cardinal test. So the blocks sit on
@@ -423,16 +426,35 @@ __attribute__((always_inline)) inline void classify_row(const RowWindow<N>& w, i
 // owns only the lanes no grid block covers (its region), so no pixel is tested twice.
 enum { kCompactBlocks = 16 };  // 1 KiB of pixels per chunk: the staging rows stay in L1
 // A chunk lists at most kCompactBlocks grid blocks, the first block of the row and the last
-// one, whose lanes together cover fewer than (kCompactBlocks + 2) * W pixels; a store or
-// load of a staging row may reach W bytes past the last candidate.
+// one, whose lanes together cover fewer than (kCompactBlocks + 2) * W pixels; a line store
+// or a load of a staging row may reach W bytes past the last candidate.
 enum { kStage = (kCompactBlocks + 2) * O::kLanes + O::kLanes };
 
+// Vector k of the block at x: ring pixel k for k < N, the centre for k = N.
+template <int N, int k>
+__attribute__((always_inline)) inline typename O::V staged_input(const RowWindow<N>& w, int x) {
+  if constexpr (k == N) return load_centre<N>(w, x);
+  else return load_ring<N, k>(w, x);
+}
+// Merges the block's candidates into the lines being filled (lanes from `fill` on), through
+// the rotated index `from` (lane (fill + j) % W: the block lane of candidate j).
 template <int N, int... k>
-__attribute__((always_inline)) inline void compress_ring_all(const RowWindow<N>& w, int x,
-                                                             std::uint64_t lanes,
-                                                             std::uint8_t (*stage)[kStage],
-                                                             int at, std::integer_sequence<int, k...>) {
-  ((O::store(stage[k] + at, O::compress(lanes, load_ring<N, k>(w, x)))), ...);
+__attribute__((always_inline)) inline void merge_all(const RowWindow<N>& w, int x, typename O::V from,
+                                                     std::uint64_t from_fill, typename O::V* line,
+                                                     std::integer_sequence<int, k...>) {
+  ((line[k] = O::merge_lanes(line[k], from_fill, from, staged_input<N, k>(w, x))), ...);
+}
+// The candidates that did not fit: they start the next lines (lanes 0 .. fill - W).
+template <int N, int... k>
+__attribute__((always_inline)) inline void overflow_all(const RowWindow<N>& w, int x, typename O::V from,
+                                                        typename O::V* line,
+                                                        std::integer_sequence<int, k...>) {
+  // loaded again (the pointers laundered so that the compiler does not keep the block's 17
+  // vectors from the merge alive, spilled, for this rare path)
+  RowWindow<N> again = w;
+  for (int r = 0; r < 2 * Circle<N>::kRadius + 1; ++r) __asm__("" : "+r"(again.row[r]));
+  // (as a merge into every lane, so that each line stays in its register on both paths)
+  ((line[k] = O::merge_lanes(line[k], ~std::uint64_t{0}, from, staged_input<N, k>(again, x))), ...);
 }
 
 // Stage 1 of one block (the first and the last of a row) as a mask of candidate lanes.
@@ -481,14 +503,26 @@ __attribute__((always_inline)) inline void classify_row_compacted(const RowWindo
     const int past_grid = chunk + (chunk_end - chunk + W - 1) / W * W;
     if (final_chunk)
       list(last, cardinal_lanes<N, n>(w, last, tv), ~std::uint64_t{0} << (past_grid - last));
-    int count = 0;
+    // B. the candidates, W to a line, the lines being filled held in registers and stored
+    // whole and aligned (a store at the candidate count would split a cache line)
+    V line[N + 1];
+    for (int k = 0; k <= N; ++k) line[k] = O::zero();
+    int full = 0, fill = 0;
     for (int i = 0; i < blocks; ++i) {
       const int at = block_at[i];
       const std::uint64_t lanes = block_lanes[i];
-      O::store(stage[N] + count, O::compress(lanes, load_centre<N>(w, at)));
-      compress_ring_all<N>(w, at, lanes, stage, count, std::make_integer_sequence<int, N>());
-      count += O::count(lanes);
+      const V from = O::rotated_index(lanes, fill);
+      merge_all<N>(w, at, from, ~std::uint64_t{0} << fill, line, std::make_integer_sequence<int, N + 1>());
+      fill += O::count(lanes);
+      if (fill >= W) {
+        for (int k = 0; k <= N; ++k) O::store(stage[k] + full, line[k]);
+        overflow_all<N>(w, at, from, line, std::make_integer_sequence<int, N + 1>());
+        full += W;
+        fill -= W;
+      }
     }
+    for (int k = 0; k <= N; ++k) O::store(stage[k] + full, line[k]);
+    const int count = full + fill;
     for (int j = 0; j < count; j += W) {  // the last step may be partial
       V ring[N];
       for (int k = 0; k < N; ++k) ring[k] = O::load(stage[k] + j);
