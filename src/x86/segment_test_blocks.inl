@@ -505,7 +505,9 @@ __attribute__((always_inline)) inline void classify_row_compacted(const RowWindo
       list(last, cardinal_lanes<N, n>(w, last, tv), ~std::uint64_t{0} << (past_grid - last));
     // B. the candidates, W to a line, the lines being filled held in registers and stored
     // whole and aligned (a store at the candidate count would split a cache line)
+    // (every loop over the lines unrolled: one that is not keeps them in memory)
     V line[N + 1];
+#pragma GCC unroll 17
     for (int k = 0; k <= N; ++k) line[k] = O::zero();
     int full = 0, fill = 0;
     for (int i = 0; i < blocks; ++i) {
@@ -515,12 +517,14 @@ __attribute__((always_inline)) inline void classify_row_compacted(const RowWindo
       merge_all<N>(w, at, from, ~std::uint64_t{0} << fill, line, std::make_integer_sequence<int, N + 1>());
       fill += O::count(lanes);
       if (fill >= W) {
+#pragma GCC unroll 17
         for (int k = 0; k <= N; ++k) O::store(stage[k] + full, line[k]);
         overflow_all<N>(w, at, from, line, std::make_integer_sequence<int, N + 1>());
         full += W;
         fill -= W;
       }
     }
+#pragma GCC unroll 17
     for (int k = 0; k <= N; ++k) O::store(stage[k] + full, line[k]);
     const int count = full + fill;
     for (int j = 0; j < count; j += W) {  // the last step may be partial
