@@ -405,16 +405,18 @@ __attribute__((always_inline)) inline void classify_row(const RowWindow<N>& w, i
 // while only 4 to 23% of the pixels do, so an exact test per block spends most of its work
 // on lanes that cannot be corners. Here, per chunk of blocks:
 //   A. stage 1 per block gives the mask of candidate lanes; blocks with any are listed;
-//   B. the centre and ring pixels of the candidates are packed into dense staging rows, 64
-//      to a line: one byte compress per block packs the candidates' lane numbers, and one
-//      masked byte permute (vpermb, one uop) per vector merges the candidates into the line
-//      being filled, held in a register; a full line is stored aligned and the candidates
-//      that did not fit start the next one. (A compress per vector costs two cycles, and a
-//      store at the candidate count splits a cache line: kernel-ab 0.92 of that.)
-//   C. the exact strength of both polarities runs on the staging rows, 64 candidates a step,
-//      once the whole chunk is staged;
+//   B. the centre and ring pixels of the candidates are packed 64 to a line: one byte
+//      compress per block packs the candidates' lane numbers, and one masked byte permute
+//      (vpermb, one uop) per vector merges the candidates into the line being filled, held
+//      in registers; the candidates that do not fit start the next line. (A compress per
+//      vector costs two cycles, and a store at the candidate count splits a cache line:
+//      kernel-ab 0.92 of that.)
+//   C. a full line goes through the exact strength of both polarities at once, from the
+//      registers, and only its 64 strengths are stored; the last, partial line of the chunk
+//      likewise. (Staging the lines in memory for a pass per chunk of 16 blocks, as before,
+//      cost a partial step per kilobyte of row and 17 stores and loads per line: 0.82.)
 //   D. each listed block's strengths are expanded back to its lanes (zero elsewhere).
-// Lanes past the last candidate in the last step of C hold stale bytes; their results are
+// Lanes past the last candidate of the partial line hold stale bytes; their results are
 // never expanded. The one branch that depends on the pixels is "the line is full", once per
 // 64 candidates. Stage A zeroes each block it tests, before D expands into it.
 //
@@ -424,10 +426,10 @@ __attribute__((always_inline)) inline void classify_row(const RowWindow<N>& w, i
 // shifted out of the vectors before, at and after it (O::shifted). A first block at x_begin
 // covers the pixels before the grid and the shifted-back last block those after it; each
 // owns only the lanes no grid block covers (its region), so no pixel is tested twice.
-enum { kCompactBlocks = 16 };  // 1 KiB of pixels per chunk: the staging rows stay in L1
+enum { kCompactBlocks = 64 };  // 4 KiB of pixels per chunk: a 3840-pixel row is one chunk
 // A chunk lists at most kCompactBlocks grid blocks, the first block of the row and the last
-// one, whose lanes together cover fewer than (kCompactBlocks + 2) * W pixels; a line store
-// or a load of a staging row may reach W bytes past the last candidate.
+// one, whose lanes together cover fewer than (kCompactBlocks + 2) * W pixels; a strength
+// line store or a load for the expansion may reach W bytes past the last candidate.
 enum { kStage = (kCompactBlocks + 2) * O::kLanes + O::kLanes };
 
 // Vector k of the block at x: ring pixel k for k < N, the centre for k = N.
@@ -474,7 +476,6 @@ __attribute__((always_inline)) inline void classify_row_compacted(const RowWindo
   using V = typename O::V;
   constexpr int W = O::kLanes;
   const int last = x_end - W;  // x_end - x_begin >= W
-  alignas(64) std::uint8_t stage[N + 1][kStage];  // ring pixels 0 .. N-1, then the centre
   alignas(64) std::uint8_t strength[kStage];
   int block_at[kCompactBlocks + 2];
   std::uint64_t block_lanes[kCompactBlocks + 2], block_region[kCompactBlocks + 2];
@@ -503,9 +504,15 @@ __attribute__((always_inline)) inline void classify_row_compacted(const RowWindo
     const int past_grid = chunk + (chunk_end - chunk + W - 1) / W * W;
     if (final_chunk)
       list(last, cardinal_lanes<N, n>(w, last, tv), ~std::uint64_t{0} << (past_grid - last));
-    // B. the candidates, W to a line, the lines being filled held in registers and stored
-    // whole and aligned (a store at the candidate count would split a cache line)
+    // B and C. the candidates, W to a line, the lines being filled held in registers; a full
+    // line goes through the exact test at once, and only its strengths are stored
     // (every loop over the lines unrolled: one that is not keeps them in memory)
+    auto line_strength = [&](const V* line) __attribute__((always_inline)) {
+      const V p = line[N];
+      const V m = O::max(O::subs(best_arc<N, n, true>(line), O::adds(p, tv)),
+                         O::subs(O::subs(p, tv), best_arc<N, n, false>(line)));
+      return O::keep_nonzero(m, O::adds(m, tv));
+    };
     V line[N + 1];
 #pragma GCC unroll 17
     for (int k = 0; k <= N; ++k) line[k] = O::zero();
@@ -517,24 +524,13 @@ __attribute__((always_inline)) inline void classify_row_compacted(const RowWindo
       merge_all<N>(w, at, from, ~std::uint64_t{0} << fill, line, std::make_integer_sequence<int, N + 1>());
       fill += O::count(lanes);
       if (fill >= W) {
-#pragma GCC unroll 17
-        for (int k = 0; k <= N; ++k) O::store(stage[k] + full, line[k]);
+        O::store(strength + full, line_strength(line));
         overflow_all<N>(w, at, from, line, std::make_integer_sequence<int, N + 1>());
         full += W;
         fill -= W;
       }
     }
-#pragma GCC unroll 17
-    for (int k = 0; k <= N; ++k) O::store(stage[k] + full, line[k]);
-    const int count = full + fill;
-    for (int j = 0; j < count; j += W) {  // the last step may be partial
-      V ring[N];
-      for (int k = 0; k < N; ++k) ring[k] = O::load(stage[k] + j);
-      const V p = O::load(stage[N] + j);
-      const V m = O::max(O::subs(best_arc<N, n, true>(ring), O::adds(p, tv)),
-                         O::subs(O::subs(p, tv), best_arc<N, n, false>(ring)));
-      O::store(strength + j, O::keep_nonzero(m, O::adds(m, tv)));
-    }
+    if (fill != 0) O::store(strength + full, line_strength(line));  // stale lanes past the last
     int from = 0;
     for (int i = 0; i < blocks; ++i) {
       O::store_lanes(out + block_at[i], block_region[i],
