@@ -135,15 +135,15 @@ constexpr ClassifyBandFn kTree = nullptr;
 #endif
 
 const KernelEntry kRegistry[] = {
-    // Priority on x86 as measured (docs/kernels-x86.md): avx2 first. 512-bit byte min/max
-    // issue on one port of the Intel cores that have AVX-512, against two for 256 bits, so
-    // the AVX-512 kernels do the same work per cycle on 64-pixel blocks that pass the
-    // pre-tests more often; on the photographs they came out 3 to 6% slower than avx2, and
-    // in the fifth session avx512-vbmi2 0.97 to 1.12 of its speed over five runs (faster at
-    // the photographs' own size, not at 1920x1080): inside the spread between runs.
-    {"avx2", "x86 AVX2, 32 pixels per step", kAvx2, has_avx2, true},
+    // Priority on x86 as measured (docs/kernels-x86.md, docs/benchmarks.md): avx512-vbmi2
+    // first since the sixth session, when it came out faster than avx2 on all 12 frames of
+    // the benchmark (1.08x to 1.32x, 1.18x geomean: candidates packed 64 to a line and
+    // tested from registers). avx2 next: 512-bit byte min/max issue on one port of these
+    // cores against two for 256 bits, so avx512 without compaction does the same work per
+    // cycle on blocks that pass the pre-tests more often (0.96x of avx2).
     {"avx512-vbmi2", "x86 AVX-512 VBMI2, 64 pixels per step, candidate lanes compacted",
      kAvx512Vbmi2, has_avx512vbmi2, true},
+    {"avx2", "x86 AVX2, 32 pixels per step", kAvx2, has_avx2, true},
     {"avx512", "x86 AVX-512BW, 64 pixels per step", kAvx512, has_avx512bw, true},
     {"xsimd-avx2", "xsimd on x86 AVX2, 32 pixels per step (portable)", kXsimdAvx2, has_avx2, true},
     {"hwy-avx2", "Google Highway, AVX2 target, 32 pixels per step (portable)", kHwyAvx2,
