@@ -35,6 +35,14 @@ constexpr ClassifyBandFn kAvx512 = &avx512::classify_band;
 #else
 constexpr ClassifyBandFn kAvx512 = nullptr;
 #endif
+// The 512-bit kernels' own NMS of the default rule, 64 pixels per step (built with the
+// avx512 kernel); the others use the CPU's AVX2 one (strict_suppressor), so that a process
+// that forces an AVX2 kernel runs no 512-bit instruction.
+#ifdef FASTCORNER_WITH_AVX512
+constexpr SuppressStrictFn kSuppress512 = &avx512::suppress_strict_threshold;
+#else
+constexpr SuppressStrictFn kSuppress512 = nullptr;
+#endif
 #ifdef FASTCORNER_WITH_AVX2
 constexpr ClassifyBandFn kAvx2 = &avx2::classify_band;
 #else
@@ -142,16 +150,16 @@ const KernelEntry kRegistry[] = {
     // cores against two for 256 bits, so avx512 without compaction does the same work per
     // cycle on blocks that pass the pre-tests more often (0.96x of avx2).
     {"avx512-vbmi2", "x86 AVX-512 VBMI2, 64 pixels per step, candidate lanes compacted",
-     kAvx512Vbmi2, has_avx512vbmi2, true},
+     kAvx512Vbmi2, has_avx512vbmi2, true, kSuppress512},
     {"avx2", "x86 AVX2, 32 pixels per step", kAvx2, has_avx2, true},
-    {"avx512", "x86 AVX-512BW, 64 pixels per step", kAvx512, has_avx512bw, true},
+    {"avx512", "x86 AVX-512BW, 64 pixels per step", kAvx512, has_avx512bw, true, kSuppress512},
     {"xsimd-avx2", "xsimd on x86 AVX2, 32 pixels per step (portable)", kXsimdAvx2, has_avx2, true},
     {"hwy-avx2", "Google Highway, AVX2 target, 32 pixels per step (portable)", kHwyAvx2,
      has_avx2, true},
     {"xsimd-avx512", "xsimd on x86 AVX-512BW, 64 pixels per step (portable)", kXsimdAvx512,
-     has_xsimd_avx512, true},
+     has_xsimd_avx512, true, kSuppress512},
     {"hwy-avx3", "Google Highway, AVX3 target (AVX-512), 64 pixels per step (portable)",
-     kHwyAvx3, has_hwy_avx3, true},
+     kHwyAvx3, has_hwy_avx3, true, kSuppress512},
     {"sse2", "x86 SSE2, 16 pixels per step", kSse2, has_sse2, true},
     {"xsimd-sse2", "xsimd on x86 SSE2, 16 pixels per step (portable)", kXsimdSse2, has_sse2, true},
     {"hwy-sse4", "Google Highway, SSE4 target, 16 pixels per step (portable)", kHwySse4,

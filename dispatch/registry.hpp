@@ -16,6 +16,9 @@ struct KernelEntry {
   ClassifyBandFn classify;  // nullptr when not compiled in
   bool (*supported)();      // can this CPU run it
   bool auto_eligible;       // may "auto" pick it (the reference oracle may not)
+  // The default NMS rule for this kernel's frames when it brings its own (the 512-bit
+  // kernels); nullptr: the CPU's choice (strict_suppressor in dispatch/kernels.hpp).
+  SuppressStrictFn suppress = nullptr;
 };
 
 std::size_t registry_size() noexcept;

@@ -1,7 +1,8 @@
 // The implementations of the default NMS rule (threshold score, strict NMS) against the
-// rule written out pixel by pixel: the SSE2/portable baseline and, where the CPU has one, the
-// ISA version (AVX2) that suppress_span picks. Every kernel's output goes through one of them, and
-// on a given machine the other is never run by the kernel tests, so this test runs both.
+// rule written out pixel by pixel: the SSE2/portable baseline, where the CPU has one the ISA
+// version (AVX2) that suppress_span picks, and the 512-bit kernels' own (AVX-512). Every
+// kernel's output goes through one of them, and on a given machine the kernel tests never
+// run some of them, so this test runs each.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,11 +11,12 @@
 #include <vector>
 
 #include "dispatch/kernels.hpp"
+#include "dispatch/registry.hpp"
 #include "src/core/suppress.hpp"
 
 namespace {
 
-using fastcorner::SuppressStrictFn;
+using fastcorner::detail::SuppressStrictFn;
 
 struct Map {  // three rows of a strength map, zero-padded like the detector's
   enum { kPad = 64 };
@@ -45,7 +47,7 @@ int oracle(Map& m, int offset, int x_begin, int x_end, std::vector<int>& xs, std
 void check(SuppressStrictFn fn, const char* name) {
   std::mt19937 rng(12345);
   for (int round = 0; round < 3000; ++round) {
-    const int width = 8 * static_cast<int>(1 + rng() % 40);  // spans are whole words
+    const int width = 8 * static_cast<int>(1 + rng() % 128);  // whole words, up to a span
     Map m(width);
     const int density = static_cast<int>(rng() % 100);    // percent of non-zero cells
     const int top = 1 + static_cast<int>(rng() % 255);    // largest strength
@@ -77,6 +79,18 @@ TEST(SuppressStrict, TheChosenIsaVersionEqualsTheRule) {
   const SuppressStrictFn chosen = fastcorner::detail::strict_suppressor();
   if (chosen == nullptr) GTEST_SKIP() << "no ISA version for this CPU and build: the baseline runs";
   check(chosen, "ISA version");
+}
+
+TEST(SuppressStrict, TheKernelsOwnVersionsEqualTheRule) {
+  std::vector<SuppressStrictFn> checked;  // several kernels share one
+  for (std::size_t i = 0; i < fastcorner::detail::registry_size(); ++i) {
+    const fastcorner::detail::KernelEntry& k = fastcorner::detail::registry_entry(i);
+    if (k.suppress == nullptr || !fastcorner::detail::usable(k)) continue;
+    if (std::find(checked.begin(), checked.end(), k.suppress) != checked.end()) continue;
+    check(k.suppress, k.name);
+    checked.push_back(k.suppress);
+  }
+  if (checked.empty()) GTEST_SKIP() << "no usable kernel with its own NMS in this build and CPU";
 }
 
 }  // namespace

@@ -9,7 +9,7 @@ if(FASTCORNER_X86)
       int main() { if (_mm512_test_epi8_mask(_mm512_min_epu8(_mm512_set1_epi8(3), _mm512_set1_epi8(4)),
                                              _mm512_adds_epu8(_mm512_set1_epi8(3), _mm512_set1_epi8(4)))) {} }")
     if(FASTCORNER_AVX512_COMPILES)
-      fastcorner_add_kernel(NAME avx512 FLAGS -mavx512f -mavx512bw SOURCES classify_avx512.cpp)
+      fastcorner_add_kernel(NAME avx512 FLAGS -mavx512f -mavx512bw SOURCES classify_avx512.cpp suppress_avx512.cpp)
     else()
       message(WARNING "fastcorner: the compiler cannot build AVX-512BW code; the avx512 kernel is left out")
     endif()

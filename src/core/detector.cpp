@@ -131,10 +131,13 @@ Status run_rows(Workspace& ws, const KernelEntry& kernel, const ImageView& image
   const int offset = inclusive ? 0 : 1;
   // NMS and output of one row (suppress.cpp), in spans so the survivors fit on the stack.
   const SuppressRule rule{options.nms, options.score, offset};
-  // The default rule's implementation, looked up once: at 1920x1080 most rows hold only a
-  // few corners, and the per-span dispatch cost about 1% of the frame.
+  // The default rule's implementation, looked up once (the kernel's own, or the CPU's): at
+  // 1920x1080 most rows hold only a few corners, and the per-span dispatch cost about 1% of
+  // the frame.
   const SuppressStrictFn default_rule =
-      rule.score == Score::threshold && rule.nms == Nms::strict ? default_rule_suppressor() : nullptr;
+      rule.score == Score::threshold && rule.nms == Nms::strict
+          ? (kernel.suppress != nullptr ? kernel.suppress : default_rule_suppressor())
+          : nullptr;
   const int scan_end = ((w - r) + 7) & ~7;  // whole words; the map is zero past w - r
   auto emit_row = [&](int y) {
     SuppressRows rows{{map_row(y - 1), map_row(y), map_row(y + 1)}, {nullptr, nullptr, nullptr}};
