@@ -23,6 +23,13 @@ namespace hwy_avx2 { void classify_band(const detail::BandJob& job); }
 namespace hwy_avx3 { void classify_band(const detail::BandJob& job); }
 namespace hwy_neon { void classify_band(const detail::BandJob& job); }
 
+// The default NMS rule (threshold score, strict NMS) for one span of a row: the survivors'
+// x and score, in ascending x; returns how many. The rows are readable over
+// [x_begin - 1, x_end + 32]. src/core/suppress.cpp uses it when the CPU has the ISA, and
+// the 512-bit kernels' registry entries name theirs (registry.hpp).
+using SuppressStrictFn = int (*)(const std::uint8_t* up, const std::uint8_t* cur,
+                                 const std::uint8_t* down, int offset, int x_begin, int x_end,
+                                 std::int32_t* xs, std::int32_t* scores);
 namespace avx2 {
 int suppress_strict_threshold(const std::uint8_t* up, const std::uint8_t* cur,
                               const std::uint8_t* down, int offset, int x_begin, int x_end,

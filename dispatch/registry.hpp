@@ -5,7 +5,7 @@
 
 #include <cstddef>
 
-#include "../src/core/kernel.hpp"
+#include "kernels.hpp"
 
 namespace fastcorner {
 namespace detail {

@@ -16,7 +16,7 @@
 
 namespace {
 
-using fastcorner::detail::SuppressStrictFn;
+using fastcorner::SuppressStrictFn;
 
 struct Map {  // three rows of a strength map, zero-padded like the detector's
   enum { kPad = 64 };

@@ -48,14 +48,6 @@ struct BandJob {
 
 using ClassifyBandFn = void (*)(const BandJob& job);
 
-// The default NMS rule (threshold score, strict NMS) for one span of a row: the survivors'
-// x and score, in ascending x; returns how many. The rows are readable over
-// [x_begin - 1, x_end + 32]. src/core/suppress.cpp and the registry
-// (dispatch/) choose the implementation.
-using SuppressStrictFn = int (*)(const std::uint8_t* up, const std::uint8_t* cur,
-                                 const std::uint8_t* down, int offset, int x_begin, int x_end,
-                                 std::int32_t* xs, std::int32_t* scores);
-
 }  // namespace detail
 }  // namespace fastcorner
 
