@@ -1,7 +1,7 @@
 // The AVX-512 VBMI2 kernel: 64 pixels per step with lane compaction, every pattern
 // (src/x86/segment_test_blocks.inl holds the algorithm, classify_row_compacted the part
-// that needs VBMI2's byte compress and expand; avx512_ops.inl and this file supply the
-// operations).
+// that needs VBMI2's byte compress and expand and VBMI's byte permute; avx512_ops.inl and
+// this file supply the operations).
 #include <immintrin.h>
 
 #include <utility>  // std::integer_sequence: compile time only, no code
@@ -16,9 +16,9 @@ namespace {
 
 #include "avx512_ops.inl"
 
-// Lane compaction on top: a bit per lane, the selected lanes packed to the bottom and back.
+// Lane compaction on top: a bit per lane; the selected lanes packed into lines by byte
+// permutes (VBMI) on the lane numbers a byte compress (VBMI2) lists, and expanded back.
 struct O : Avx512Ops {
-  static V compress(std::uint64_t lanes, V v) { return _mm512_maskz_compress_epi8(lanes, v); }
   // The block lane of each candidate j at lane (fill + j) % 64: compressed, then rotated.
   static V rotated_index(std::uint64_t lanes, int fill) {
     const V identity = _mm512_set_epi8(63, 62, 61, 60, 59, 58, 57, 56, 55, 54, 53, 52, 51, 50, 49, 48,
@@ -29,7 +29,6 @@ struct O : Avx512Ops {
     const V back = _mm512_sub_epi8(identity, _mm512_set1_epi8(static_cast<char>(fill)));
     return _mm512_maskz_permutexvar_epi8(~std::uint64_t{0}, back, packed);  // indices mod 64
   }
-  static V gather_lanes(V from, V v) { return _mm512_maskz_permutexvar_epi8(~std::uint64_t{0}, from, v); }
   static V merge_lanes(V into, std::uint64_t where, V from, V v) {
     return _mm512_mask_permutexvar_epi8(into, where, from, v);
   }
