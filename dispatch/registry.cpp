@@ -10,6 +10,7 @@
 
 #include "cpu_features.hpp"
 #include "kernels.hpp"
+#include "../src/core/suppress.hpp"
 
 namespace fastcorner {
 namespace detail {
@@ -35,14 +36,16 @@ constexpr ClassifyBandFn kAvx512 = &avx512::classify_band;
 #else
 constexpr ClassifyBandFn kAvx512 = nullptr;
 #endif
-// The 512-bit kernels' own NMS of the default rule, 64 pixels per step (built with the
-// avx512 kernel); the others use the CPU's AVX2 one (strict_suppressor), so that a process
-// that forces an AVX2 kernel runs no 512-bit instruction.
+// The NMS of the default rule at a kernel's own width, so that a process that forces a
+// kernel runs no wider instruction: the 512-bit kernels' own, 64 pixels per step (built
+// with the avx512 kernel), and the 128-bit ones' baseline, 16 pixels per SSE2 step
+// (src/core/suppress.cpp). The others use the CPU's choice (strict_suppressor: AVX2).
 #ifdef FASTCORNER_WITH_AVX512
 constexpr SuppressStrictFn kSuppress512 = &avx512::suppress_strict_threshold;
 #else
 constexpr SuppressStrictFn kSuppress512 = nullptr;
 #endif
+constexpr SuppressStrictFn kSuppress128 = &suppress_strict_threshold_baseline;
 #ifdef FASTCORNER_WITH_AVX2
 constexpr ClassifyBandFn kAvx2 = &avx2::classify_band;
 #else
@@ -160,10 +163,11 @@ const KernelEntry kRegistry[] = {
      has_xsimd_avx512, true, kSuppress512},
     {"hwy-avx3", "Google Highway, AVX3 target (AVX-512), 64 pixels per step (portable)",
      kHwyAvx3, has_hwy_avx3, true, kSuppress512},
-    {"sse2", "x86 SSE2, 16 pixels per step", kSse2, has_sse2, true},
-    {"xsimd-sse2", "xsimd on x86 SSE2, 16 pixels per step (portable)", kXsimdSse2, has_sse2, true},
+    {"sse2", "x86 SSE2, 16 pixels per step", kSse2, has_sse2, true, kSuppress128},
+    {"xsimd-sse2", "xsimd on x86 SSE2, 16 pixels per step (portable)", kXsimdSse2, has_sse2, true,
+     kSuppress128},
     {"hwy-sse4", "Google Highway, SSE4 target, 16 pixels per step (portable)", kHwySse4,
-     has_sse42, true},
+     has_sse42, true, kSuppress128},
     {"neon", "ARM NEON, 16 pixels per step", kNeon, has_neon, true},
     {"xsimd-neon", "xsimd on ARM NEON, 16 pixels per step (portable)", kXsimdNeon, has_neon, true},
     {"hwy-neon", "Google Highway, NEON target, 16 pixels per step (portable)", kHwyNeon,

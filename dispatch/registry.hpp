@@ -16,8 +16,9 @@ struct KernelEntry {
   ClassifyBandFn classify;  // nullptr when not compiled in
   bool (*supported)();      // can this CPU run it
   bool auto_eligible;       // may "auto" pick it (the reference oracle may not)
-  // The default NMS rule for this kernel's frames when it brings its own (the 512-bit
-  // kernels); nullptr: the CPU's choice (strict_suppressor in dispatch/kernels.hpp).
+  // The default NMS rule for this kernel's frames when it has one of its own width (the
+  // 512-bit and the 128-bit kernels); nullptr: the CPU's choice (strict_suppressor in
+  // dispatch/kernels.hpp, AVX2 where the CPU has it).
   SuppressStrictFn suppress = nullptr;
 };
 
