@@ -148,11 +148,11 @@ constexpr ClassifyBandFn kTree = nullptr;
 const KernelEntry kRegistry[] = {
     // Priority on x86 as measured (docs/kernels-x86.md, docs/benchmarks.md): avx512-vbmi2
     // first since the sixth session, when it came out faster than avx2 on all 12 frames of
-    // the benchmark (1.08x to 1.32x and 1.06x to 1.50x in two runs; 1.18x to 1.23x geomean in
-    // three: candidates packed
-    // 64 to a line and tested from registers). avx2 next: 512-bit byte min/max issue on one
-    // port of these cores against two for 256 bits, so avx512 without compaction does the
-    // same work per cycle on blocks that pass the pre-tests more often (0.96x to 0.98x).
+    // the benchmark (1.08x to 1.32x and 1.06x to 1.50x in two runs; 1.18x to 1.23x geomean
+    // in three: candidates packed 64 to a line and tested from registers). avx2 next: 512-bit
+    // byte min/max issue on one port of these cores against two for 256 bits, so avx512
+    // without compaction does the same work per cycle on blocks that pass the pre-tests more
+    // often (0.96x to 0.99x).
     {"avx512-vbmi2", "x86 AVX-512 VBMI2, 64 pixels per step, candidate lanes compacted",
      kAvx512Vbmi2, has_avx512vbmi2, true, kSuppress512},
     {"avx2", "x86 AVX2, 32 pixels per step", kAvx2, has_avx2, true},
