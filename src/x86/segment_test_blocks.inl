@@ -446,17 +446,16 @@ __attribute__((always_inline)) inline void merge_all(const RowWindow<N>& w, int 
                                                      std::integer_sequence<int, k...>) {
   ((line[k] = O::merge_lanes(line[k], from_fill, from, staged_input<N, k>(w, x))), ...);
 }
-// The candidates that did not fit: they start the next lines (lanes 0 .. fill - W).
-template <int N, int... k>
+// The candidates that did not fit: they start the next lines (lanes 0 .. fill - W), merged
+// into every lane so that each line stays in its register on both paths. The block's
+// vectors are loaded again, through laundered pointers, so that the compiler does not keep
+// the 17 from the merge alive, spilled, for this rare path.
+template <int N>
 __attribute__((always_inline)) inline void overflow_all(const RowWindow<N>& w, int x, typename O::V from,
-                                                        typename O::V* line,
-                                                        std::integer_sequence<int, k...>) {
-  // loaded again (the pointers laundered so that the compiler does not keep the block's 17
-  // vectors from the merge alive, spilled, for this rare path)
+                                                        typename O::V* line) {
   RowWindow<N> again = w;
   for (int r = 0; r < 2 * Circle<N>::kRadius + 1; ++r) __asm__("" : "+r"(again.row[r]));
-  // (as a merge into every lane, so that each line stays in its register on both paths)
-  ((line[k] = O::merge_lanes(line[k], ~std::uint64_t{0}, from, staged_input<N, k>(again, x))), ...);
+  merge_all<N>(again, x, from, ~std::uint64_t{0}, line, std::make_integer_sequence<int, N + 1>());
 }
 
 // Stage 1 of one block (the first and the last of a row) as a mask of candidate lanes.
@@ -525,7 +524,7 @@ __attribute__((always_inline)) inline void classify_row_compacted(const RowWindo
       fill += O::count(lanes);
       if (fill >= W) {
         O::store(strength + full, line_strength(line));
-        overflow_all<N>(w, at, from, line, std::make_integer_sequence<int, N + 1>());
+        overflow_all<N>(w, at, from, line);
         full += W;
         fill -= W;
       }
