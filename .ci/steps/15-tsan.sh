@@ -3,8 +3,9 @@
 # 1 to 8 threads, bands planned and guided, the pool kept across frames) in a build of the
 # library and that test with -fsanitize=thread. A data race or a lock-order problem is
 # reported and fails the step (halt_on_error). The threading is the same for every kernel,
-# so three stand for all: scalar, the default avx2, and avx512-vbmi2 (the largest per-band
-# state); randomised parts at a tenth of their counts, as in the other sanitizer step.
+# so three stand for all: scalar, avx2 (the default without AVX-512 VBMI2), and
+# avx512-vbmi2 (the default on this CPU, with the largest per-band state); randomised parts
+# at a tenth of their counts, as in the other sanitizer step.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS=-fsanitize=thread \

@@ -32,17 +32,7 @@ inline unsigned keep_32(const std::uint8_t* up, const std::uint8_t* cur, const s
   return ~static_cast<unsigned>(_mm256_movemask_epi8(not_greater));
 }
 
-inline int append(unsigned keep, const std::uint8_t* cur, int x, int offset, std::int32_t* xs,
-                  std::int32_t* scores, int n) {
-  while (keep != 0) {
-    const int c = x + __builtin_ctz(keep);
-    keep &= keep - 1;
-    xs[n] = c;
-    scores[n] = cur[c] - offset;
-    ++n;
-  }
-  return n;
-}
+#include "../common/append_kept.inl"
 
 }  // namespace
 
@@ -66,19 +56,19 @@ int suppress_strict_threshold(const std::uint8_t* up, const std::uint8_t* cur,
       steps += !_mm256_testz_si256(v[h], v[h]);
     }
     for (int i = 0; i < steps; ++i)
-      n = append(keep_32(up, cur, down, at[i], offset_v), cur, at[i], offset, xs, scores, n);
+      n = append_kept(keep_32(up, cur, down, at[i], offset_v), cur, at[i], offset, xs, scores, n);
   }
   for (; x + 64 <= x_end; x += 64) {
     const __m256i a = load(cur + x), b = load(cur + x + 32);
     const __m256i any = _mm256_or_si256(a, b);
     if (_mm256_testz_si256(any, any)) continue;  // most of the map is zero
-    n = append(keep_32(up, cur, down, x, offset_v), cur, x, offset, xs, scores, n);
-    n = append(keep_32(up, cur, down, x + 32, offset_v), cur, x + 32, offset, xs, scores, n);
+    n = append_kept(keep_32(up, cur, down, x, offset_v), cur, x, offset, xs, scores, n);
+    n = append_kept(keep_32(up, cur, down, x + 32, offset_v), cur, x + 32, offset, xs, scores, n);
   }
   for (; x < x_end; x += 32) {  // x_end - x is a multiple of 8; the bits past x_end are dropped
     const unsigned keep = keep_32(up, cur, down, x, offset_v);
     const int valid = x_end - x;
-    n = append(valid >= 32 ? keep : keep & ((1u << valid) - 1u), cur, x, offset, xs, scores, n);
+    n = append_kept(valid >= 32 ? keep : keep & ((1u << valid) - 1u), cur, x, offset, xs, scores, n);
   }
   _mm256_zeroupper();
   return n;

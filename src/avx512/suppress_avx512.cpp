@@ -29,17 +29,7 @@ inline std::uint64_t keep_64(const std::uint8_t* up, const std::uint8_t* cur, co
   return _mm512_mask_cmpgt_epu8_mask(lanes, load(cur + x, lanes), rival);
 }
 
-inline int append(std::uint64_t keep, const std::uint8_t* cur, int x, int offset, std::int32_t* xs,
-                  std::int32_t* scores, int n) {
-  while (keep != 0) {
-    const int c = x + static_cast<int>(__builtin_ctzll(keep));
-    keep &= keep - 1;
-    xs[n] = c;
-    scores[n] = cur[c] - offset;
-    ++n;
-  }
-  return n;
-}
+#include "../common/append_kept.inl"
 
 }  // namespace
 
@@ -60,12 +50,12 @@ int suppress_strict_threshold(const std::uint8_t* up, const std::uint8_t* cur,
       steps += _mm512_test_epi8_mask(v[h], v[h]) != 0;
     }
     for (int i = 0; i < steps; ++i)
-      n = append(keep_64(up, cur, down, at[i], offset_v, kAll), cur, at[i], offset, xs, scores, n);
+      n = append_kept(keep_64(up, cur, down, at[i], offset_v, kAll), cur, at[i], offset, xs, scores, n);
   }
   for (; x < x_end; x += 64) {  // the rest, with loads masked to the span: no read past it
     const int valid = x_end - x;
     const __mmask64 lanes = valid >= 64 ? kAll : (__mmask64{1} << valid) - 1;
-    n = append(keep_64(up, cur, down, x, offset_v, lanes), cur, x, offset, xs, scores, n);
+    n = append_kept(keep_64(up, cur, down, x, offset_v, lanes), cur, x, offset, xs, scores, n);
   }
   return n;
 }

@@ -75,18 +75,7 @@ inline unsigned strict_threshold_keep_16(const std::uint8_t* up, const std::uint
 }
 #endif
 
-// Appends the pixels of `keep` (bit i for x + i) with their threshold scores.
-inline int append_kept(unsigned keep, const std::uint8_t* cur, int x, int offset,
-                       std::int32_t* xs, std::int32_t* scores, int n) {
-  while (keep != 0) {
-    const int c = x + __builtin_ctz(keep);
-    keep &= keep - 1;
-    xs[n] = c;
-    scores[n] = cur[c] - offset;
-    ++n;
-  }
-  return n;
-}
+#include "../common/append_kept.inl"
 
 // Are the 64 bytes at p all zero? Most of the map is, so this is the hot loop of the scan.
 inline bool stretch_is_zero(const std::uint8_t* p) {
