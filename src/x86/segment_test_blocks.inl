@@ -400,10 +400,10 @@ __attribute__((always_inline)) inline void classify_row(const RowWindow<N>& w, i
 }
 
 #if defined(FASTCORNER_X86_COMPACT_LANES)
-// The row with lane compaction (AVX-512 VBMI2: byte compress and expand). On photographs a
-// 64-pixel block almost always holds some pixel that passes stage 1 (60 to 97% of blocks)
-// while only 4 to 23% of the pixels do, so an exact test per block spends most of its work
-// on lanes that cannot be corners. Here, per chunk of blocks:
+// Lane compaction (AVX-512 VBMI2: byte compress and expand). On photographs a 64-pixel
+// block almost always holds some pixel that passes stage 1 (60 to 97% of blocks) while only
+// 4 to 23% of the pixels do, so an exact test per block spends most of its work on lanes
+// that cannot be corners. Here, per chunk of blocks:
 //   A. stage 1 per block gives the mask of candidate lanes; blocks with any are listed;
 //   B. the centre and ring pixels of the candidates are packed 64 to a line: one byte
 //      compress per block packs the candidates' lane numbers, and one masked byte permute
@@ -415,10 +415,17 @@ __attribute__((always_inline)) inline void classify_row(const RowWindow<N>& w, i
 //      registers, and only its 64 strengths are stored; the last, partial line of the chunk
 //      likewise. (Staging the lines in memory for a pass per chunk of 16 blocks, as before,
 //      cost a partial step per kilobyte of row and 17 stores and loads per line: 0.82.)
-//   D. each listed block's strengths are expanded back to its lanes (zero elsewhere).
+//   D. each listed block's strengths are expanded back to its candidate lanes (the others
+//      keep the zeroes of stage A).
 // Lanes past the last candidate of the partial line hold stale bytes; their results are
 // never expanded. The one branch that depends on the pixels is "the line is full", once per
 // 64 candidates. Stage A zeroes each block it tests, before D expands into it.
+//
+// A chunk takes the blocks of as many rows of the band as fit in it (a 512-pixel row lists
+// at most 10, a 1920-pixel row 32), so narrow rows share their lines: the partial line and
+// the loops' exits are paid once per chunk, not once per row (skipping the partial line's
+// test altogether took 13 to 20% off the kernel at the photographs' own size). The band's
+// rows share one stride, so a block is an offset from the window of the chunk's first row.
 //
 // Stage 1 takes the centre row from aligned vectors where it can: an unaligned 64-byte load
 // always splits a cache line, and split loads bound the cardinal test. So the blocks sit on
@@ -426,36 +433,46 @@ __attribute__((always_inline)) inline void classify_row(const RowWindow<N>& w, i
 // shifted out of the vectors before, at and after it (O::shifted). A first block at x_begin
 // covers the pixels before the grid and the shifted-back last block those after it; each
 // owns only the lanes no grid block covers (its region), so no pixel is tested twice.
-enum { kCompactBlocks = 64 };  // 4 KiB of pixels per chunk: a 3840-pixel row is one chunk
-// A chunk lists at most kCompactBlocks grid blocks, the first block of the row and the last
-// one, whose lanes together cover fewer than (kCompactBlocks + 2) * W pixels; a strength
-// line store or a load for the expansion may reach W bytes past the last candidate.
-enum { kStage = (kCompactBlocks + 2) * O::kLanes + O::kLanes };
+enum { kCompactBlocks = 64 };  // blocks per chunk (a row wider than that is cut)
+// The lines of a chunk hold fewer than kCompactBlocks * W candidates; a strength line store
+// or a load for the expansion may reach W bytes past the last one.
+enum { kStage = kCompactBlocks * O::kLanes + O::kLanes };
 
-// Vector k of the block at x: ring pixel k for k < N, the centre for k = N.
+template <int N>
+struct CompactChunk {
+  RowWindow<N> base;  // the window of the chunk's first row
+  int blocks;         // listed so far
+  std::ptrdiff_t at[kCompactBlocks];  // a block's centres: base.row[kRadius] + at
+  std::uint8_t* out[kCompactBlocks];  // its strengths
+  std::uint64_t lanes[kCompactBlocks];  // its candidate lanes, among those it owns
+};
+
+// Vector k of the block at offset `at` from the window: ring pixel k for k < N, the centre
+// for k = N.
 template <int N, int k>
-__attribute__((always_inline)) inline typename O::V staged_input(const RowWindow<N>& w, int x) {
-  if constexpr (k == N) return load_centre<N>(w, x);
-  else return load_ring<N, k>(w, x);
+__attribute__((always_inline)) inline typename O::V staged_input(const RowWindow<N>& w, std::ptrdiff_t at) {
+  constexpr int R = Circle<N>::kRadius;
+  if constexpr (k == N) return O::load(w.row[R] + at);
+  else return O::load(w.row[Circle<N>::dy[k] + R] + at + Circle<N>::dx[k]);
 }
 // Merges the block's candidates into the lines being filled (lanes from `fill` on), through
 // the rotated index `from` (lane (fill + j) % W: the block lane of candidate j).
 template <int N, int... k>
-__attribute__((always_inline)) inline void merge_all(const RowWindow<N>& w, int x, typename O::V from,
-                                                     std::uint64_t from_fill, typename O::V* line,
-                                                     std::integer_sequence<int, k...>) {
-  ((line[k] = O::merge_lanes(line[k], from_fill, from, staged_input<N, k>(w, x))), ...);
+__attribute__((always_inline)) inline void merge_all(const RowWindow<N>& w, std::ptrdiff_t at,
+                                                     typename O::V from, std::uint64_t from_fill,
+                                                     typename O::V* line, std::integer_sequence<int, k...>) {
+  ((line[k] = O::merge_lanes(line[k], from_fill, from, staged_input<N, k>(w, at))), ...);
 }
 // The candidates that did not fit: they start the next lines (lanes 0 .. fill - W), merged
 // into every lane so that each line stays in its register on both paths. The block's
 // vectors are loaded again, through laundered pointers, so that the compiler does not keep
 // the 17 from the merge alive, spilled, for this rare path.
 template <int N>
-__attribute__((always_inline)) inline void overflow_all(const RowWindow<N>& w, int x, typename O::V from,
-                                                        typename O::V* line) {
+__attribute__((always_inline)) inline void overflow_all(const RowWindow<N>& w, std::ptrdiff_t at,
+                                                        typename O::V from, typename O::V* line) {
   RowWindow<N> again = w;
   for (int r = 0; r < 2 * Circle<N>::kRadius + 1; ++r) __asm__("" : "+r"(again.row[r]));
-  merge_all<N>(again, x, from, ~std::uint64_t{0}, line, std::make_integer_sequence<int, N + 1>());
+  merge_all<N>(again, at, from, ~std::uint64_t{0}, line, std::make_integer_sequence<int, N + 1>());
 }
 
 // Stage 1 of one block (the first and the last of a row) as a mask of candidate lanes.
@@ -467,28 +484,72 @@ __attribute__((always_inline)) inline std::uint64_t cardinal_lanes(const RowWind
   return cardinal_lanes<N, n>(p, a, b, c, d, tv);
 }
 
+// B, C and D over the chunk's listed blocks; the chunk is empty afterwards.
 template <int N, int n>
-__attribute__((always_inline)) inline void classify_row_compacted(const RowWindow<N>& w,
-                                                                  int x_begin, int x_end,
-                                                                  typename O::V tv,
-                                                                  std::uint8_t* out) {
+__attribute__((noinline)) void test_chunk(CompactChunk<N>& c, typename O::V tv) {
   using V = typename O::V;
   constexpr int W = O::kLanes;
-  const int last = x_end - W;  // x_end - x_begin >= W
   alignas(64) std::uint8_t strength[kStage];
-  int block_at[kCompactBlocks + 2];
-  std::uint64_t block_lanes[kCompactBlocks + 2], block_region[kCompactBlocks + 2];
+  // B and C. the candidates, W to a line, the lines being filled held in registers; a full
+  // line goes through the exact test at once, and only its strengths are stored
+  // (every loop over the lines unrolled: one that is not keeps them in memory)
+  auto line_strength = [&](const V* line) __attribute__((always_inline)) {
+    const V p = line[N];
+    const V m = O::max(O::subs(best_arc<N, n, true>(line), O::adds(p, tv)),
+                       O::subs(O::subs(p, tv), best_arc<N, n, false>(line)));
+    return O::keep_nonzero(m, O::adds(m, tv));
+  };
+  V line[N + 1];
+#pragma GCC unroll 17
+  for (int k = 0; k <= N; ++k) line[k] = O::zero();
+  int full = 0, fill = 0;
+  for (int i = 0; i < c.blocks; ++i) {
+    const std::ptrdiff_t at = c.at[i];
+    const std::uint64_t lanes = c.lanes[i];
+    const V from = O::rotated_index(lanes, fill);
+    merge_all<N>(c.base, at, from, ~std::uint64_t{0} << fill, line, std::make_integer_sequence<int, N + 1>());
+    fill += O::count(lanes);
+    if (fill >= W) {
+      O::store(strength + full, line_strength(line));
+      overflow_all<N>(c.base, at, from, line);
+      full += W;
+      fill -= W;
+    }
+  }
+  if (fill != 0) O::store(strength + full, line_strength(line));  // stale lanes past the last
+  int from = 0;
+  for (int i = 0; i < c.blocks; ++i) {
+    O::store_lanes(c.out[i], c.lanes[i], O::expand(c.lanes[i], O::load(strength + from)));
+    from += O::count(c.lanes[i]);
+  }
+  c.blocks = 0;
+}
+
+// Stage A of a row (x_begin .. x_end, out: its strengths) into the chunk; the chunk is
+// tested first whenever the next part of the row might not fit.
+template <int N, int n>
+__attribute__((always_inline)) inline void list_row(CompactChunk<N>& c, const RowWindow<N>& w,
+                                                    int x_begin, int x_end, typename O::V tv,
+                                                    std::uint8_t* out) {
+  using V = typename O::V;
+  constexpr int W = O::kLanes;
+  constexpr int kPart = kCompactBlocks - 2;  // grid blocks per part: with the first and last
+  const int last = x_end - W;                // x_end - x_begin >= W
   const int grid = block_grid<N>(w, x_begin, last);
-  bool lead = grid != x_begin;                // a first block at x_begin, before the grid
-  for (int chunk = grid;; chunk += kCompactBlocks * W) {
-    const bool final_chunk = last - chunk <= kCompactBlocks * W;
-    const int chunk_end = final_chunk ? last : chunk + kCompactBlocks * W;
-    int blocks = 0;
+  bool lead = grid != x_begin;  // a first block at x_begin, before the grid
+  for (int part = grid;; part += kPart * W) {
+    const bool final_part = last - part <= kPart * W;
+    const int part_end = final_part ? last : part + kPart * W;
+    if (c.blocks + (part_end - part + W - 1) / W + 2 > kCompactBlocks) test_chunk<N, n>(c, tv);
+    if (c.blocks == 0) c.base = w;
+    const std::ptrdiff_t row = w.row[Circle<N>::kRadius] - c.base.row[Circle<N>::kRadius];
+    // (the count in a local: the stores of zeroes may alias the chunk's, which escapes)
+    int blocks = c.blocks;
     auto list = [&](int x, std::uint64_t lanes, std::uint64_t region) __attribute__((always_inline)) {
       O::store(out + x, O::zero());  // the row's zeroes, before D expands into the block
-      block_at[blocks] = x;
-      block_lanes[blocks] = lanes & region;
-      block_region[blocks] = region;
+      c.at[blocks] = row + x;
+      c.out[blocks] = out + x;
+      c.lanes[blocks] = lanes & region;
       blocks += (lanes & region) != 0;
     };
     if (lead) {
@@ -496,47 +557,16 @@ __attribute__((always_inline)) inline void classify_row_compacted(const RowWindo
       list(x_begin, cardinal_lanes<N, n>(w, x_begin, tv), (std::uint64_t{1} << (grid - x_begin)) - 1);
     }
     for_each_cardinal_block<N>(
-        w, chunk, chunk_end, [&](int x, V p, V a, V b, V c, V d) __attribute__((always_inline)) {
-          list(x, cardinal_lanes<N, n>(p, a, b, c, d, tv), ~std::uint64_t{0});
+        w, part, part_end, [&](int x, V p, V a, V b, V cc, V d) __attribute__((always_inline)) {
+          list(x, cardinal_lanes<N, n>(p, a, b, cc, d, tv), ~std::uint64_t{0});
         });
-    // the last block owns the lanes from the first grid block at or past it
-    const int past_grid = chunk + (chunk_end - chunk + W - 1) / W * W;
-    if (final_chunk)
+    if (final_part) {
+      // the last block owns the lanes from the first grid block at or past it
+      const int past_grid = part + (part_end - part + W - 1) / W * W;
       list(last, cardinal_lanes<N, n>(w, last, tv), ~std::uint64_t{0} << (past_grid - last));
-    // B and C. the candidates, W to a line, the lines being filled held in registers; a full
-    // line goes through the exact test at once, and only its strengths are stored
-    // (every loop over the lines unrolled: one that is not keeps them in memory)
-    auto line_strength = [&](const V* line) __attribute__((always_inline)) {
-      const V p = line[N];
-      const V m = O::max(O::subs(best_arc<N, n, true>(line), O::adds(p, tv)),
-                         O::subs(O::subs(p, tv), best_arc<N, n, false>(line)));
-      return O::keep_nonzero(m, O::adds(m, tv));
-    };
-    V line[N + 1];
-#pragma GCC unroll 17
-    for (int k = 0; k <= N; ++k) line[k] = O::zero();
-    int full = 0, fill = 0;
-    for (int i = 0; i < blocks; ++i) {
-      const int at = block_at[i];
-      const std::uint64_t lanes = block_lanes[i];
-      const V from = O::rotated_index(lanes, fill);
-      merge_all<N>(w, at, from, ~std::uint64_t{0} << fill, line, std::make_integer_sequence<int, N + 1>());
-      fill += O::count(lanes);
-      if (fill >= W) {
-        O::store(strength + full, line_strength(line));
-        overflow_all<N>(w, at, from, line);
-        full += W;
-        fill -= W;
-      }
     }
-    if (fill != 0) O::store(strength + full, line_strength(line));  // stale lanes past the last
-    int from = 0;
-    for (int i = 0; i < blocks; ++i) {
-      O::store_lanes(out + block_at[i], block_region[i],
-                     O::expand(block_lanes[i], O::load(strength + from)));
-      from += O::count(block_lanes[i]);
-    }
-    if (final_chunk) break;
+    c.blocks = blocks;
+    if (final_part) break;
   }
 }
 #endif
@@ -579,6 +609,10 @@ void classify_rows(const detail::BandJob& job) {
   std::uint8_t* const strength = job.strength;
   const int x_begin = job.radius, x_end = job.width - job.radius;
   const int y_begin = job.y_begin, y_end = job.y_end;
+#if defined(FASTCORNER_X86_COMPACT_LANES)
+  CompactChunk<N> chunk;
+  chunk.blocks = 0;
+#endif
   for (int y = y_begin; y < y_end; ++y) {
     RowWindow<N> w;
     for (int dy = -R; dy <= R; ++dy) w.row[dy + R] = image + (y + dy) * stride;
@@ -589,11 +623,14 @@ void classify_rows(const detail::BandJob& job) {
       continue;
     }
 #if defined(FASTCORNER_X86_COMPACT_LANES)
-    classify_row_compacted<N, n>(w, x_begin, x_end, tv, out);
+    list_row<N, n>(chunk, w, x_begin, x_end, tv, out);
 #else
     classify_row<N, n>(w, x_begin, x_end, tv, out);
 #endif
   }
+#if defined(FASTCORNER_X86_COMPACT_LANES)
+  test_chunk<N, n>(chunk, tv);
+#endif
 }
 
 void classify_band_impl(const detail::BandJob& job) {
