@@ -41,7 +41,10 @@ struct O : Avx512Ops {
 
 }  // namespace
 
-void classify_band(const detail::BandJob& job) { classify_band_impl(job); }
+void classify_band(const detail::BandJob& job) {
+  classify_band_impl(job);
+  release_wide_registers();
+}
 
 }  // namespace avx512_vbmi2
 }  // namespace fastcorner

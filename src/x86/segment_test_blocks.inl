@@ -525,50 +525,58 @@ __attribute__((noinline)) void test_chunk(CompactChunk<N>& c, typename O::V tv) 
   c.blocks = 0;
 }
 
-// Stage A of a row (x_begin .. x_end, out: its strengths) into the chunk; the chunk is
-// tested first whenever the next part of the row might not fit.
+// A row's blocks are listed in parts of at most kPart grid blocks (one part unless the row
+// is wider than 62 blocks), each with room for the first and the last block of the row.
+constexpr int kPart = kCompactBlocks - 2;
+
+// The grid of a row (x_begin .. x_end, at least W pixels) and where its part k begins.
+template <int N>
+struct RowParts {
+  int last, grid;
+  static RowParts of(const RowWindow<N>& w, int x_begin, int x_end) {
+    return RowParts{x_end - O::kLanes, block_grid<N>(w, x_begin, x_end - O::kLanes)};
+  }
+  int begin(int k) const { return grid + k * kPart * O::kLanes; }
+  bool final(int k) const { return last - begin(k) <= kPart * O::kLanes; }
+  int end(int k) const { return final(k) ? last : begin(k) + kPart * O::kLanes; }
+  // the most blocks part k lists: its grid blocks, the first and the last
+  int most(int k) const { return (end(k) - begin(k) + O::kLanes - 1) / O::kLanes + 2; }
+};
+
+// Stage A of part k of a row into the chunk, which has room for it (out: the row's
+// strengths).
 template <int N, int n>
-__attribute__((always_inline)) inline void list_row(CompactChunk<N>& c, const RowWindow<N>& w,
-                                                    int x_begin, int x_end, typename O::V tv,
-                                                    std::uint8_t* out) {
+__attribute__((always_inline)) inline void list_part(CompactChunk<N>& c, const RowWindow<N>& w,
+                                                     const RowParts<N>& parts, int k, int x_begin,
+                                                     typename O::V tv, std::uint8_t* out) {
   using V = typename O::V;
   constexpr int W = O::kLanes;
-  constexpr int kPart = kCompactBlocks - 2;  // grid blocks per part: with the first and last
-  const int last = x_end - W;                // x_end - x_begin >= W
-  const int grid = block_grid<N>(w, x_begin, last);
-  bool lead = grid != x_begin;  // a first block at x_begin, before the grid
-  for (int part = grid;; part += kPart * W) {
-    const bool final_part = last - part <= kPart * W;
-    const int part_end = final_part ? last : part + kPart * W;
-    if (c.blocks + (part_end - part + W - 1) / W + 2 > kCompactBlocks) test_chunk<N, n>(c, tv);
-    if (c.blocks == 0) c.base = w;
-    const std::ptrdiff_t row = w.row[Circle<N>::kRadius] - c.base.row[Circle<N>::kRadius];
-    // (the count in a local: the stores of zeroes may alias the chunk's, which escapes)
-    int blocks = c.blocks;
-    auto list = [&](int x, std::uint64_t lanes, std::uint64_t region) __attribute__((always_inline)) {
-      O::store(out + x, O::zero());  // the row's zeroes, before D expands into the block
-      c.at[blocks] = row + x;
-      c.out[blocks] = out + x;
-      c.lanes[blocks] = lanes & region;
-      blocks += (lanes & region) != 0;
-    };
-    if (lead) {
-      lead = false;
-      list(x_begin, cardinal_lanes<N, n>(w, x_begin, tv), (std::uint64_t{1} << (grid - x_begin)) - 1);
-    }
-    for_each_cardinal_block<N>(
-        w, part, part_end, [&](int x, V p, V a, V b, V cc, V d) __attribute__((always_inline)) {
-          list(x, cardinal_lanes<N, n>(p, a, b, cc, d, tv), ~std::uint64_t{0});
-        });
-    if (final_part) {
-      // the last block owns the lanes from the first grid block at or past it
-      const int past_grid = part + (part_end - part + W - 1) / W * W;
-      list(last, cardinal_lanes<N, n>(w, last, tv), ~std::uint64_t{0} << (past_grid - last));
-    }
-    c.blocks = blocks;
-    if (final_part) break;
+  const int part = parts.begin(k), part_end = parts.end(k), last = parts.last, grid = parts.grid;
+  if (c.blocks == 0) c.base = w;
+  const std::ptrdiff_t row = w.row[Circle<N>::kRadius] - c.base.row[Circle<N>::kRadius];
+  // (the count in a local: the stores of zeroes may alias the chunk's, which escapes)
+  int blocks = c.blocks;
+  auto list = [&](int x, std::uint64_t lanes, std::uint64_t region) __attribute__((always_inline)) {
+    O::store(out + x, O::zero());  // the row's zeroes, before D expands into the block
+    c.at[blocks] = row + x;
+    c.out[blocks] = out + x;
+    c.lanes[blocks] = lanes & region;
+    blocks += (lanes & region) != 0;
+  };
+  if (k == 0 && grid != x_begin)  // a first block at x_begin, before the grid
+    list(x_begin, cardinal_lanes<N, n>(w, x_begin, tv), (std::uint64_t{1} << (grid - x_begin)) - 1);
+  for_each_cardinal_block<N>(
+      w, part, part_end, [&](int x, V p, V a, V b, V cc, V d) __attribute__((always_inline)) {
+        list(x, cardinal_lanes<N, n>(p, a, b, cc, d, tv), ~std::uint64_t{0});
+      });
+  if (parts.final(k)) {
+    // the last block owns the lanes from the first grid block at or past it
+    const int past_grid = part + (part_end - part + W - 1) / W * W;
+    list(last, cardinal_lanes<N, n>(w, last, tv), ~std::uint64_t{0} << (past_grid - last));
   }
+  c.blocks = blocks;
 }
+
 #endif
 
 // One pixel, for rows narrower than a block: the same definition in plain ints.
@@ -598,6 +606,7 @@ std::uint8_t classify_pixel(const RowWindow<N>& w, int x, int t) {
 // Rows [y_begin, y_end) of the band. Full blocks from the left; the last block of a row is
 // shifted back to end exactly at width - radius (it recomputes a few pixels, and never
 // reads outside the view). Rows too narrow for one block go pixel by pixel.
+#if !defined(FASTCORNER_X86_COMPACT_LANES)
 template <int N, int n>
 void classify_rows(const detail::BandJob& job) {
   constexpr int W = O::kLanes;
@@ -609,10 +618,6 @@ void classify_rows(const detail::BandJob& job) {
   std::uint8_t* const strength = job.strength;
   const int x_begin = job.radius, x_end = job.width - job.radius;
   const int y_begin = job.y_begin, y_end = job.y_end;
-#if defined(FASTCORNER_X86_COMPACT_LANES)
-  CompactChunk<N> chunk;
-  chunk.blocks = 0;
-#endif
   for (int y = y_begin; y < y_end; ++y) {
     RowWindow<N> w;
     for (int dy = -R; dy <= R; ++dy) w.row[dy + R] = image + (y + dy) * stride;
@@ -622,16 +627,56 @@ void classify_rows(const detail::BandJob& job) {
       for (int x = x_begin; x < x_end; ++x) out[x] = classify_pixel<N, n>(w, x, t);
       continue;
     }
-#if defined(FASTCORNER_X86_COMPACT_LANES)
-    list_row<N, n>(chunk, w, x_begin, x_end, tv, out);
-#else
     classify_row<N, n>(w, x_begin, x_end, tv, out);
-#endif
   }
-#if defined(FASTCORNER_X86_COMPACT_LANES)
-  test_chunk<N, n>(chunk, tv);
-#endif
 }
+#endif
+
+#if defined(FASTCORNER_X86_COMPACT_LANES)
+// The band with lane compaction: rows' parts are listed into the chunk until the next one
+// might not fit; then the chunk is tested. (test_chunk is a function of its own: inlined
+// here, the kernel alone took 0.98 of the per-row chunks' time instead of 0.90.)
+template <int N, int n>
+void classify_rows(const detail::BandJob& job) {
+  constexpr int W = O::kLanes;
+  constexpr int R = Circle<N>::kRadius;
+  const int t = job.t_strict;
+  const typename O::V tv = O::set1(t);
+  const int x_begin = job.radius, x_end = job.width - job.radius;
+  const bool narrow = x_end - x_begin < W;
+  CompactChunk<N> chunk;
+  chunk.blocks = 0;
+  int y = job.y_begin, k = 0;  // the next part to list: part k of row y
+  for (;;) {
+    const bool more = y < job.y_end;
+    RowWindow<N> w{};
+    std::uint8_t* out = nullptr;
+    RowParts<N> parts{};
+    if (more) {
+      for (int dy = -R; dy <= R; ++dy) w.row[dy + R] = job.image + (y + dy) * job.stride;
+      w.shifted_end = job.width - 2 * W;
+      out = job.strength + (y - job.y_begin) * job.strength_stride;
+      if (narrow) {
+        for (int x = x_begin; x < x_end; ++x) out[x] = classify_pixel<N, n>(w, x, t);
+        ++y;
+        continue;
+      }
+      parts = RowParts<N>::of(w, x_begin, x_end);
+    }
+    if (!more || chunk.blocks + parts.most(k) > kCompactBlocks) {
+      test_chunk<N, n>(chunk, tv);
+      if (!more) break;
+    }
+    list_part<N, n>(chunk, w, parts, k, x_begin, tv, out);
+    if (parts.final(k)) {
+      ++y;
+      k = 0;
+    } else {
+      ++k;
+    }
+  }
+}
+#endif
 
 void classify_band_impl(const detail::BandJob& job) {
   switch (job.ring_size * 100 + job.arc) {
