@@ -10,6 +10,10 @@
 # such as xsimd::avx2); zmm only with avx512... or N_AVX3.... So that the check can fail,
 # it also insists on finding ymm in fastcorner::avx2 and zmm in fastcorner::avx512 when
 # those kernels are compiled in.
+#
+# And every wide kernel's entry (fastcorner::<isa>::classify_band, isa naming AVX2 or wider)
+# must hold a VZEROUPPER: a kernel that returns with dirty upper halves slows the baseline
+# SSE code after it (docs/kernels-x86.md, seventh session).
 set -euo pipefail
 lib=${1:-build/libfastcorner.a}
 [ -f "$lib" ] || { echo "check-disasm: no library at $lib" >&2; exit 2; }
@@ -19,7 +23,14 @@ report=$(objdump -d -C --no-show-raw-insn "$lib" | awk '
   function lower(s) { return tolower(s) }
   /^In archive / { next }
   /^[^ \t].*:[ \t]+file format / { obj = $1; sub(/:$/, "", obj); next }
-  /^[0-9a-f]+ <.*>:$/ { sym = $0; sub(/^[0-9a-f]+ </, "", sym); sub(/>:$/, "", sym); next }
+  /^[0-9a-f]+ <.*>:$/ {
+    sym = $0; sub(/^[0-9a-f]+ </, "", sym); sub(/>:$/, "", sym)
+    if (lower(sym) ~ /^fastcorner::[a-z0-9_]*avx(2|3|512)[a-z0-9_]*::classify_band\(/ &&
+        sym !~ /^fastcorner::N_/ && !(sym in entry))  # N_AVX2:: is the Highway target, not an entry
+      entry[sym] = 0
+    next
+  }
+  /vzeroupper/ { if (sym in entry) entry[sym]++ }
   /%ymm/ || /%zmm/ {
     s = lower(sym)
     wide_ok = (s ~ /(^|[^a-z0-9])(n_)?avx(2|3|512)/)
@@ -35,6 +46,8 @@ report=$(objdump -d -C --no-show-raw-insn "$lib" | awk '
   END {
     n = 0
     for (k in bad) { print "BAD " bad[k] " instructions in " k; n++ }
+    for (k in entry) { entries++; if (entry[k] == 0) print "DIRTY " k }
+    print "ENTRIES " entries + 0
     print "OWN_YMM " own_ymm + 0
     print "OWN_ZMM " own_zmm + 0
   }')
@@ -45,6 +58,12 @@ if grep -q '^BAD ' <<<"$report"; then
   grep '^BAD ' <<<"$report" >&2
   status=1
 fi
+if grep -q '^DIRTY ' <<<"$report"; then
+  echo "check-disasm: wide kernel entries without a VZEROUPPER on the way out:" >&2
+  sed -n 's/^DIRTY /  /p' <<<"$report" >&2
+  status=1
+fi
+entries=$(sed -n 's/^ENTRIES //p' <<<"$report")
 symbols=$(nm -C "$lib" 2>/dev/null || true)
 own_ymm=$(sed -n 's/^OWN_YMM //p' <<<"$report")
 own_zmm=$(sed -n 's/^OWN_ZMM //p' <<<"$report")
@@ -57,5 +76,5 @@ if grep -q 'fastcorner::avx512::classify_band' <<<"$symbols" && [ "$own_zmm" -eq
   echo "check-disasm: the avx512 kernel is compiled in but no zmm instruction was found in it" >&2
   status=1
 fi
-[ "$status" -eq 0 ] && echo "check-disasm: ok ($lib: $own_ymm ymm instructions in fastcorner::avx2, $own_zmm zmm in fastcorner::avx512, none outside AVX2/AVX-512 code)"
+[ "$status" -eq 0 ] && echo "check-disasm: ok ($lib: $own_ymm ymm instructions in fastcorner::avx2, $own_zmm zmm in fastcorner::avx512, none outside AVX2/AVX-512 code; $entries wide kernel entries, each with a VZEROUPPER)"
 exit "$status"

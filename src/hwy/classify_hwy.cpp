@@ -242,6 +242,13 @@ HWY_AFTER_NAMESPACE();
 // The registry's name for this target's kernel (declared in dispatch/kernels.hpp).
 namespace fastcorner {
 namespace FASTCORNER_HWY_ENTRY {
-void classify_band(const detail::BandJob& job) { HWY_NAMESPACE::classify_band(job); }
+// The AVX2 and AVX3 targets leave with clean upper halves, as every wide kernel
+// (src/avx2/classify_avx2.cpp).
+void classify_band(const detail::BandJob& job) {
+  HWY_NAMESPACE::classify_band(job);
+#if HWY_TARGET == HWY_AVX2 || HWY_TARGET == HWY_AVX3
+  _mm256_zeroupper();
+#endif
+}
 }  // namespace FASTCORNER_HWY_ENTRY
 }  // namespace fastcorner

@@ -4,7 +4,11 @@
 namespace fastcorner {
 namespace xsimd_avx2 {
 
-void classify_band(const detail::BandJob& job) { xsimd_kernel::classify_band<xsimd::avx2>(job); }
+// With clean upper halves on the way out, as every wide kernel (src/avx2/classify_avx2.cpp).
+void classify_band(const detail::BandJob& job) {
+  xsimd_kernel::classify_band<xsimd::avx2>(job);
+  _mm256_zeroupper();
+}
 
 }  // namespace xsimd_avx2
 }  // namespace fastcorner

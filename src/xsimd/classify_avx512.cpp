@@ -4,7 +4,11 @@
 namespace fastcorner {
 namespace xsimd_avx512 {
 
-void classify_band(const detail::BandJob& job) { xsimd_kernel::classify_band<xsimd::avx512bw>(job); }
+// With clean upper halves on the way out, as every wide kernel (src/avx2/classify_avx2.cpp).
+void classify_band(const detail::BandJob& job) {
+  xsimd_kernel::classify_band<xsimd::avx512bw>(job);
+  _mm256_zeroupper();
+}
 
 }  // namespace xsimd_avx512
 }  // namespace fastcorner
