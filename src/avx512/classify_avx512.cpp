@@ -18,11 +18,7 @@ struct O : Avx512Ops {};
 
 }  // namespace
 
-// Leaves with the upper halves of the vector registers clean whatever the compiler did
-// inside: GCC 12 put no VZEROUPPER on the way out of avx512-vbmi2 once its chunk test was a
-// function of its own, and the detector's baseline (SSE) code after the kernel then ran
-// slower (docs/kernels-x86.md, seventh session). scripts/check-disasm.sh checks every wide
-// kernel's entry for it.
+// With clean upper halves on the way out, as every wide kernel (src/avx2/classify_avx2.cpp).
 void classify_band(const detail::BandJob& job) {
   classify_band_impl(job);
   _mm256_zeroupper();

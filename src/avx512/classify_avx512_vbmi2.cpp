@@ -1,5 +1,5 @@
 // The AVX-512 VBMI2 kernel: 64 pixels per step with lane compaction, every pattern
-// (src/x86/segment_test_blocks.inl holds the algorithm, classify_row_compacted the part
+// (src/x86/segment_test_blocks.inl holds the algorithm, test_chunk and list_part the part
 // that needs VBMI2's byte compress and expand and VBMI's byte permute; avx512_ops.inl and
 // this file supply the operations).
 #include <immintrin.h>
@@ -41,11 +41,7 @@ struct O : Avx512Ops {
 
 }  // namespace
 
-// Leaves with the upper halves of the vector registers clean whatever the compiler did
-// inside: GCC 12 put no VZEROUPPER on the way out of avx512-vbmi2 once its chunk test was a
-// function of its own, and the detector's baseline (SSE) code after the kernel then ran
-// slower (docs/kernels-x86.md, seventh session). scripts/check-disasm.sh checks every wide
-// kernel's entry for it.
+// With clean upper halves on the way out, as every wide kernel (src/avx2/classify_avx2.cpp).
 void classify_band(const detail::BandJob& job) {
   classify_band_impl(job);
   _mm256_zeroupper();

@@ -635,7 +635,7 @@ void classify_rows(const detail::BandJob& job) {
 #if defined(FASTCORNER_X86_COMPACT_LANES)
 // The band with lane compaction: rows' parts are listed into the chunk until the next one
 // might not fit; then the chunk is tested. (test_chunk is a function of its own: inlined
-// here, the kernel alone took 0.98 of the per-row chunks' time instead of 0.90.)
+// here, the kernel alone took 0.98 of the time of one chunk per row, instead of 0.90.)
 template <int N, int n>
 void classify_rows(const detail::BandJob& job) {
   constexpr int W = O::kLanes;
