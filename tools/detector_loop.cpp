@@ -1,0 +1,65 @@
+// detector_loop: the whole detector (Detector::detect into a caller's buffer, NMS and output
+// included) in a loop, for scripts/detector-ab.sh, which builds it against two revisions of
+// the library and runs the two binaries alternately. kernel_ab (the kernel alone) cannot see
+// what a kernel does to the code after it: in the seventh session a kernel that returned with
+// dirty upper register halves was faster alone and no faster in the detector.
+//
+//   detector_loop KERNEL PATTERN ITERATIONS IMAGE...     PATTERN: 9_16, 7_12 or 5_8
+//
+// For each photograph at its own size and resampled to 1920x1080 (the harness's frames,
+// bench/photographs.cpp): one line "photo size ms keypoints", ms the mean per detect over
+// ITERATIONS frames (a quarter of that at 1920x1080) after one warm-up frame. t = 20, strict
+// NMS, one thread.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "bench/photographs.hpp"
+#include "fastcorner/fastcorner.hpp"
+
+int main(int argc, char** argv) {
+  if (argc < 5) {
+    std::fprintf(stderr, "usage: detector_loop KERNEL PATTERN ITERATIONS IMAGE...\n");
+    return 2;
+  }
+  fastcorner::Options options;
+  options.kernel = argv[1];
+  const std::string pattern = argv[2];
+  if (pattern == "9_16") options.pattern = fastcorner::Pattern::p9_16;
+  else if (pattern == "7_12") options.pattern = fastcorner::Pattern::p7_12;
+  else if (pattern == "5_8") options.pattern = fastcorner::Pattern::p5_8;
+  else {
+    std::fprintf(stderr, "detector_loop: pattern '%s' is not 9_16, 7_12 or 5_8\n", argv[2]);
+    return 2;
+  }
+  const int iterations = std::atoi(argv[3]) > 4 ? std::atoi(argv[3]) : 4;
+  fastcorner::Detector detector;
+  std::vector<fastcorner::Keypoint> out(1 << 20);
+  for (int resampled = 0; resampled < 2; ++resampled) {
+    for (int i = 4; i < argc; ++i) {
+      fastcorner_bench::Frame frame;
+      std::string error;
+      if (!fastcorner_bench::load_gray_file(argv[i], frame, error)) {
+        std::fprintf(stderr, "detector_loop: %s: %s\n", argv[i], error.c_str());
+        return 1;
+      }
+      if (resampled) frame = fastcorner_bench::resample(frame, 1920, 1080);
+      const int n = resampled ? iterations / 4 : iterations;
+      fastcorner::Result r = detector.detect(frame.view(), options, out.data(), out.size());
+      if (r.status != fastcorner::Status::ok || std::strcmp(r.kernel, argv[1]) != 0) {
+        std::fprintf(stderr, "detector_loop: %s: %s (kernel %s)\n", argv[i],
+                     r.message ? r.message : "failed", r.kernel);
+        return 1;
+      }
+      const auto start = std::chrono::steady_clock::now();
+      for (int k = 0; k < n; ++k) r = detector.detect(frame.view(), options, out.data(), out.size());
+      const double ms = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() * 1e3 / n;
+      const char* slash = std::strrchr(argv[i], '/');
+      std::printf("%s %dx%d %.5f %zu\n", slash ? slash + 1 : argv[i], frame.width, frame.height, ms, r.written);
+    }
+  }
+  return 0;
+}
