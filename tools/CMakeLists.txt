@@ -1,5 +1,5 @@
-# Developer tools: the decision-tree trainer, the ring-count table and the repeatability
-# evaluation. None of them is part of the library.
+# Developer tools: the decision-tree trainer, the ring-count table, the repeatability
+# evaluation and the whole-detector loop. None of them is part of the library.
 
 # The trainer must build even when the generated trees in src/tree/ are missing or broken
 # (it is what regenerates them), so it does not link libfastcorner: it takes only the
@@ -26,6 +26,15 @@ target_link_libraries(ring_count PRIVATE fastcorner_tools_common)
 
 add_executable(tree_speed tree_speed.cpp)
 target_link_libraries(tree_speed PRIVATE fastcorner_tools_common)
+
+# The whole-detector loop scripts/detector-ab.sh links against two revisions (it compiles it
+# itself); built here too so that a change of the API cannot break it unseen.
+if(TARGET fastcorner_imageio)
+  add_executable(detector_loop detector_loop.cpp ${PROJECT_SOURCE_DIR}/bench/photographs.cpp)
+  target_include_directories(detector_loop PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(detector_loop PRIVATE FASTCORNER_BENCH_IMAGEIO)
+  target_link_libraries(detector_loop PRIVATE fastcorner fastcorner_imageio)
+endif()
 
 # The repeatability evaluation needs Eigen; OpenCV (FAST and Harris for comparison) is optional.
 find_package(Eigen3 CONFIG QUIET)
