@@ -47,7 +47,8 @@ int oracle(Map& m, int offset, int x_begin, int x_end, std::vector<int>& xs, std
 void check(SuppressStrictFn fn, const char* name) {
   std::mt19937 rng(12345);
   for (int round = 0; round < 3000; ++round) {
-    const int width = 8 * static_cast<int>(1 + rng() % 128);  // whole words, up to a span
+    // whole words, up to a span
+    const int width = 8 * static_cast<int>(1 + rng() % (fastcorner::detail::kSuppressSpan / 8));
     Map m(width);
     const int density = static_cast<int>(rng() % 100);    // percent of non-zero cells
     const int top = 1 + static_cast<int>(rng() % 255);    // largest strength

@@ -27,7 +27,9 @@ struct SuppressRule {
   int offset;  // threshold score = strength - offset (1 strict, 0 inclusive)
 };
 
-enum { kSuppressSpan = 1024 };  // most pixels one call looks at
+// Most pixels one call looks at: a 1920-pixel row is one call (1024 took 1 to 4% longer a
+// 1920x1080 frame, scripts/detector-ab.sh); the detector keeps two int32 arrays of it on the stack.
+enum { kSuppressSpan = 2048 };
 
 // Corners of [x_begin, x_end) of the row that survive the rule, in ascending x: their x
 // in xs[], their score in scores[]; returns how many. x_begin and x_end are multiples of 8,
