@@ -25,6 +25,8 @@ struct O {
   static V min(V a, V b) { return _mm256_min_epu8(a, b); }
   static V max(V a, V b) { return _mm256_max_epu8(a, b); }
   static V bit_or(V a, V b) { return _mm256_or_si256(a, b); }
+  static V bit_xor(V a, V b) { return _mm256_xor_si256(a, b); }
+  static V zero_lanes(V v) { return _mm256_cmpeq_epi8(v, _mm256_setzero_si256()); }  // 0xff where 0
   static bool any(V v) { return !_mm256_testz_si256(v, v); }
   static V keep_nonzero(V m, V v) {
     return _mm256_andnot_si256(_mm256_cmpeq_epi8(m, _mm256_setzero_si256()), v);

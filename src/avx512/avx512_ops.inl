@@ -17,6 +17,8 @@ struct Avx512Ops {
   static V min(V a, V b) { return _mm512_min_epu8(a, b); }
   static V max(V a, V b) { return _mm512_max_epu8(a, b); }
   static V bit_or(V a, V b) { return _mm512_or_si512(a, b); }
+  static V bit_xor(V a, V b) { return _mm512_xor_si512(a, b); }
+  static V zero_lanes(V v) { return _mm512_movm_epi8(_mm512_testn_epi8_mask(v, v)); }  // 0xff where 0
   static bool any(V v) { return _mm512_test_epi8_mask(v, v) != 0; }
   static V keep_nonzero(V m, V v) { return _mm512_maskz_mov_epi8(_mm512_test_epi8_mask(m, m), v); }
   enum { kShiftedRows = 1 };  // stage 1 beside the centre from aligned vectors

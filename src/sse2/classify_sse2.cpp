@@ -30,6 +30,8 @@ struct O {
   static V min(V a, V b) { return _mm_min_epu8(a, b); }
   static V max(V a, V b) { return _mm_max_epu8(a, b); }
   static V bit_or(V a, V b) { return _mm_or_si128(a, b); }
+  static V bit_xor(V a, V b) { return _mm_xor_si128(a, b); }
+  static V zero_lanes(V v) { return _mm_cmpeq_epi8(v, _mm_setzero_si128()); }  // 0xff where 0
   static bool any(V v) { return _mm_movemask_epi8(_mm_cmpeq_epi8(v, _mm_setzero_si128())) != 0xffff; }
   static V keep_nonzero(V m, V v) { return _mm_andnot_si128(_mm_cmpeq_epi8(m, _mm_setzero_si128()), v); }
   // Stages 2 and 3 on whole blocks: one "piece" per step.

@@ -269,20 +269,28 @@ __attribute__((always_inline)) inline void opposite_pairs_candidates(const RowWi
   dark = O::subs(O::subs(p, tv), O::max(min_p, max_q));    // non-zero: may be dark
 }
 
-// Stage 3, the exact strength of one polarity for the W pixels starting at x: max(0, M - t)
-// is subs(best bright arc, p + t) (or subs(p - t, best dark arc)), non-zero exactly for the
-// corners of that polarity (SPEC section 3), whose strength is then m + t. Bright stores it;
-// dark, run after bright on the same row, keeps the larger of the two.
-template <int N, int n, bool bright, class At>
-__attribute__((always_inline)) inline typename O::V polarity_strength(const RowWindow<N>& w,
-                                                                      const At& at,
-                                                                      typename O::V tv) {
+// Stage 3, the exact strength of the W pixels starting at x, each lane in the one polarity
+// stage 2 left it: stage 2's two conditions exclude each other (bright needs
+// min(minP, maxQ) > p + t, dark max(minP, maxQ) < p - t, and p + t >= p - t), so no lane is
+// a candidate of both. `not_dark` is 0xff in the lanes that are not dark candidates; those
+// lanes are inverted (x -> 255 - x, an exact mirror of the strict test and of the score in
+// saturating arithmetic: 255 - sat_sub(p, t) = sat_add(255 - p, t)), so the one dark
+// computation gives the bright strength there. max(0, M - t) is subs(p - t, best dark arc),
+// non-zero exactly for corners (SPEC section 3), whose strength is then m + t. Lanes that
+// are candidates of neither polarity come out 0. The inversions are XORs, which AVX2 issues
+// on port 5 beside the min/max of ports 0 and 1; one pass per block instead of one per
+// polarity and block.
+template <int N, int n, class At>
+__attribute__((always_inline)) inline typename O::V lane_polarity_strength(const RowWindow<N>& w,
+                                                                           const At& at,
+                                                                           typename O::V tv,
+                                                                           typename O::V not_dark) {
   using V = typename O::V;
-  const V p = load_centre<N>(w, at);
+  const V p = O::bit_xor(load_centre<N>(w, at), not_dark);
   V ring[N];
   load_ring_all<N>(w, at, ring, std::make_integer_sequence<int, N>());
-  const V best = best_arc<N, n, bright>(ring);
-  const V m = bright ? O::subs(best, O::adds(p, tv)) : O::subs(O::subs(p, tv), best);
+  for (int k = 0; k < N; ++k) ring[k] = O::bit_xor(ring[k], not_dark);
+  const V m = O::subs(O::subs(p, tv), best_arc<N, n, false>(ring));
   return O::keep_nonzero(m, O::adds(m, tv));
 }
 
@@ -319,8 +327,7 @@ __attribute__((always_inline)) inline int block_grid(const RowWindow<N>& w, int 
 // kernel's time), except in SSE2, whose 16-byte stores are four per 64 bytes of memset
 // (1.5% slower in the loop; classify_row zeroes the row first there): pieces no stage-3
 // list holds stay 0. Pieces overlap only where the lead or the last block does, and write
-// identical values there; after the bright list every pixel holds its bright strength,
-// after the dark list the larger of the two.
+// identical values there (a pixel's polarity is its own, whichever piece holds it).
 enum { kChunkBlocks = 128 };
 constexpr bool kZeroInStage1 = O::kLanes >= 32;
 
@@ -331,7 +338,8 @@ __attribute__((always_inline)) inline void run_stage_lists(const RowWindow<N>& w
   using V = typename O::V;
   constexpr int W = O::kLanes, P = O::kPieces, S = W / P;
   constexpr int kCap = (kChunkBlocks + 2) * P + P;
-  int candidate_at[kCap], bright_at[kCap], dark_at[kCap];
+  int candidate_at[kCap], strong_at[kCap];
+  alignas(64) std::uint8_t not_dark[kCap * S];
   // The pieces of steps [i, i + P) of a list of `count`: the last entry fills the step up.
   auto step = [&](const int* list, int i, int count) __attribute__((always_inline)) {
     Pieces<P> s;
@@ -357,29 +365,32 @@ __attribute__((always_inline)) inline void run_stage_lists(const RowWindow<N>& w
           list_pieces(x, cardinal_pieces<N, n>(p, a, b, c, d, tv));
         });
     if (final_chunk) list_pieces(last, cardinal_pieces<N, n>(w, last, tv));
-    int brights = 0, darks = 0;
+    // Stage 2 lists the pieces with a candidate of either polarity, each with its lanes'
+    // polarity (not_dark, stored where its entry is, before the count moves past it).
+    int strong = 0;
     for (int i = 0; i < candidates; i += P) {
       const Pieces<P> s = step(candidate_at, i, candidates);
       V b, d;
       opposite_pairs_candidates<N, n>(w, s, tv, b, d);
       const unsigned valid = (candidates - i >= P) ? (1u << P) - 1u : (1u << (candidates - i)) - 1u;
-      const unsigned bright = O::piece_bits(b) & valid, dark = O::piece_bits(d) & valid;
+      const unsigned either = O::piece_bits(O::bit_or(b, d)) & valid;
+      int entry[P];
       for (int j = 0; j < P; ++j) {
-        bright_at[brights] = s.x[j];
-        dark_at[darks] = s.x[j];
-        brights += (bright >> j) & 1u;
-        darks += (dark >> j) & 1u;
+        entry[j] = strong;
+        strong_at[strong] = s.x[j];
+        strong += (either >> j) & 1u;
       }
+      // in order of j, so a piece not listed is overwritten by the next one at its entry
+      O::store_pieces([&](int j) __attribute__((always_inline)) { return not_dark + S * entry[j]; },
+                      O::zero_lanes(d));
     }
-    for (int i = 0; i < brights; i += P) {
-      const Pieces<P> s = step(bright_at, i, brights);
+    for (int i = 0; i < strong; i += P) {
+      const Pieces<P> s = step(strong_at, i, strong);
+      const V polarity = O::load_pieces([&](int j) __attribute__((always_inline)) {
+        return not_dark + S * (i + j < strong ? i + j : strong - 1);
+      });
       O::store_pieces([&](int j) __attribute__((always_inline)) { return out + s.x[j]; },
-                      polarity_strength<N, n, true>(w, s, tv));
-    }
-    for (int i = 0; i < darks; i += P) {
-      const Pieces<P> s = step(dark_at, i, darks);
-      auto at = [&](int j) __attribute__((always_inline)) { return out + s.x[j]; };
-      O::store_pieces(at, O::max(polarity_strength<N, n, false>(w, s, tv), O::load_pieces(at)));
+                      lane_polarity_strength<N, n>(w, s, tv, polarity));
     }
     if (final_chunk) break;
   }
