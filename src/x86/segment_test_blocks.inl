@@ -504,10 +504,21 @@ __attribute__((noinline)) void test_chunk(CompactChunk<N>& c, typename O::V tv) 
   // B and C. the candidates, W to a line, the lines being filled held in registers; a full
   // line goes through the exact test at once, and only its strengths are stored
   // (every loop over the lines unrolled: one that is not keeps them in memory)
+  // Each lane is tested in one polarity only: a bright corner has a bright pixel in every
+  // opposite pair and a dark one a pair of two dark pixels (stage 2 of run_stage_lists), so
+  // where min over k of max(x_k, x_k+N/2) >= p - t a lane cannot be dark, and below it not
+  // bright. Those lanes are inverted, and one dark computation serves both
+  // (lane_polarity_strength): 2 N - 1 min/max for the polarity instead of a second arc
+  // reduction, on port 0, the only one for 512-bit min/max.
   auto line_strength = [&](const V* line) __attribute__((always_inline)) {
+    constexpr int H = N / 2;
     const V p = line[N];
-    const V m = O::max(O::subs(best_arc<N, n, true>(line), O::adds(p, tv)),
-                       O::subs(O::subs(p, tv), best_arc<N, n, false>(line)));
+    V min_p = O::max(line[0], line[H]);
+    for (int k = 1; k < H; ++k) min_p = O::min(min_p, O::max(line[k], line[k + H]));
+    const V not_dark = O::zero_lanes(O::subs(O::subs(p, tv), min_p));
+    V ring[N];
+    for (int k = 0; k < N; ++k) ring[k] = O::bit_xor(line[k], not_dark);
+    const V m = O::subs(O::subs(O::bit_xor(p, not_dark), tv), best_arc<N, n, false>(ring));
     return O::keep_nonzero(m, O::adds(m, tv));
   };
   V line[N + 1];
