@@ -5,9 +5,11 @@
 // Textually included by each kernel INSIDE its own namespace (an anonymous one, or Highway's
 // per-target HWY_NAMESPACE), after it has defined, for its own vectors,
 //   cardinal_test<N, n>(w, x, t) -> bool                 stage 1
-//   opposite_pairs_test<N, n>(w, x, t, bright, dark)     stage 2, per polarity
-//   polarity_block<N, n, bright>(w, x, t, out + x)       stage 3: stores (bright) or keeps
-//                                                        the larger (dark) exact strength
+//   opposite_pairs_test<N, n>(w, x, t, not_dark) -> bool stage 2: a candidate of either
+//                                                        polarity? not_dark gets the block's
+//                                                        lanes, 0xff where not a dark one
+//   lane_polarity_block<N, n>(w, x, t, not_dark, out + x) stage 3: stores the exact strength,
+//                                                        each lane in its polarity
 // so every copy is compiled with that kernel's flags and has internal linkage (docs/STYLE.md,
 // pitfall 1). No include guard: Highway compiles its file once per target.
 //
@@ -20,16 +22,21 @@
 // shifted back to end exactly at x_end (it recomputes a few pixels and never reads outside
 // the view). The caller has zeroed [x_begin, x_end) of the row: blocks no stage-3 list
 // holds stay 0. Overlapping blocks write identical values, so the order of their stores
-// does not matter: after the bright list every pixel holds its bright strength (0 where no
-// lane of its block passed), after the dark list the larger of the two.
+// does not matter.
+//
+// Stage 2's two conditions exclude each other (no lane is a candidate of both polarities),
+// so stage 3 runs once per block that has a candidate of either, each lane in its own
+// polarity (the x86 kernels' lane_polarity_strength, src/x86/segment_test_blocks.inl, says
+// how), instead of once per polarity and block.
 enum { kChunkBlocks = 128 };
 
-template <int N, int n, class Window, class Threshold>
+template <int N, int n, int kMaxLanes, class Window, class Threshold>
 inline __attribute__((always_inline)) void run_block_lists(const Window& w, int x_begin,
                                                            int last, int lanes,
                                                            const Threshold& t,
                                                            std::uint8_t* out) {
-  int candidate_at[kChunkBlocks + 1], bright_at[kChunkBlocks + 1], dark_at[kChunkBlocks + 1];
+  int candidate_at[kChunkBlocks + 1], strong_at[kChunkBlocks + 1];
+  alignas(64) std::uint8_t not_dark[(kChunkBlocks + 1) * kMaxLanes];
   for (int chunk = x_begin;; chunk += kChunkBlocks * lanes) {
     // Stage 1 over the chunk's whole blocks, then the shifted last block in the final chunk.
     const bool final_chunk = last - chunk <= kChunkBlocks * lanes;
@@ -45,20 +52,15 @@ inline __attribute__((always_inline)) void run_block_lists(const Window& w, int 
       candidate_at[candidates] = last;
       candidates += pass;
     }
-    int brights = 0, darks = 0;
+    int strong = 0;
     for (int i = 0; i < candidates; ++i) {
       const int at = candidate_at[i];
-      bool bright, dark;
-      opposite_pairs_test<N, n>(w, at, t, bright, dark);
-      bright_at[brights] = at;
-      dark_at[darks] = at;
-      brights += bright;
-      darks += dark;
+      const bool either = opposite_pairs_test<N, n>(w, at, t, not_dark + strong * lanes);
+      strong_at[strong] = at;
+      strong += either;
     }
-    for (int i = 0; i < brights; ++i)
-      polarity_block<N, n, true>(w, bright_at[i], t, out + bright_at[i]);
-    for (int i = 0; i < darks; ++i)
-      polarity_block<N, n, false>(w, dark_at[i], t, out + dark_at[i]);
+    for (int i = 0; i < strong; ++i)
+      lane_polarity_block<N, n>(w, strong_at[i], t, not_dark + i * lanes, out + strong_at[i]);
     if (final_chunk) break;
   }
 }

@@ -126,12 +126,13 @@ HWY_INLINE bool cardinal_test(const RowWindow<N>& w, int x, V t) {
                              hn::SaturatedSub(hn::SaturatedSub(p, t), dark_key)));
 }
 
-// Stage 2, per polarity, on the blocks stage 1 let through: N/2 contiguous ring pixels hold
-// one of each opposite pair (k, k + N/2), and an arc of n > N/2 both ends of one pair. So a
-// bright corner needs min over k of max(x_k, x_k+N/2) > p + t and max over k of their min
-// > p + t; dark is the dual. A third of the exact test's cost.
+// Stage 2 on the blocks stage 1 let through: N/2 contiguous ring pixels hold one of each
+// opposite pair (k, k + N/2), and an arc of n > N/2 both ends of one pair. So a bright corner
+// needs min over k of max(x_k, x_k+N/2) > p + t and max over k of their min > p + t; dark is
+// the dual. A third of the exact test's cost. The two exclude each other; not_dark gets the
+// lanes that are not dark candidates (0xff).
 template <int N, int n>
-HWY_INLINE void opposite_pairs_test(const RowWindow<N>& w, int x, V t, bool& bright, bool& dark) {
+HWY_INLINE bool opposite_pairs_test(const RowWindow<N>& w, int x, V t, std::uint8_t* not_dark) {
   constexpr int half = N / 2;
   const D du8;
   const V p = hn::LoadU(du8, w.row[Circle<N>::kRadius] + x);
@@ -142,24 +143,27 @@ HWY_INLINE void opposite_pairs_test(const RowWindow<N>& w, int x, V t, bool& bri
     min_p = hn::Min(min_p, hn::Max(ring[k], ring[k + half]));
     max_q = hn::Max(max_q, hn::Min(ring[k], ring[k + half]));
   }
-  bright = any_nonzero(hn::SaturatedSub(hn::Min(min_p, max_q), hn::SaturatedAdd(p, t)));
-  dark = any_nonzero(hn::SaturatedSub(hn::SaturatedSub(p, t), hn::Max(min_p, max_q)));
+  const V bright = hn::SaturatedSub(hn::Min(min_p, max_q), hn::SaturatedAdd(p, t));
+  const V dark = hn::SaturatedSub(hn::SaturatedSub(p, t), hn::Max(min_p, max_q));
+  hn::StoreU(hn::VecFromMask(du8, hn::Eq(dark, hn::Zero(du8))), du8, not_dark);
+  return any_nonzero(hn::Or(bright, dark));
 }
 
-// Stage 3, the exact strength of one polarity for the block at x: m = max(0, M - t) is
-// non-zero exactly for its corners, whose strength is m + t. Bright stores; dark, run after
-// bright on the same row, keeps the larger of the two.
-template <int N, int n, bool bright>
-HWY_INLINE void polarity_block(const RowWindow<N>& w, int x, V t, std::uint8_t* out) {
+// Stage 3, the exact strength of the block at x, each lane in the polarity stage 2 left it:
+// lanes that are not dark candidates are inverted (x -> 255 - x mirrors the strict test and
+// the score exactly in saturating arithmetic), so the dark computation gives their bright
+// strength. m = max(0, M - t) is non-zero exactly for corners, whose strength is m + t.
+template <int N, int n>
+HWY_INLINE void lane_polarity_block(const RowWindow<N>& w, int x, V t, const std::uint8_t* not_dark,
+                                    std::uint8_t* out) {
   const D du8;
-  const V p = hn::LoadU(du8, w.row[Circle<N>::kRadius] + x);
+  const V flip = hn::LoadU(du8, not_dark);
+  const V p = hn::Xor(hn::LoadU(du8, w.row[Circle<N>::kRadius] + x), flip);
   V ring[N];
   load_ring<N>(w, x, ring);
-  const V best = best_arc<N, n, bright>(ring);
-  const V m = bright ? hn::SaturatedSub(best, hn::SaturatedAdd(p, t))
-                     : hn::SaturatedSub(hn::SaturatedSub(p, t), best);
-  const V strength = hn::IfThenZeroElse(hn::Eq(m, hn::Zero(du8)), hn::SaturatedAdd(m, t));
-  hn::StoreU(bright ? strength : hn::Max(strength, hn::LoadU(du8, out)), du8, out);
+  for (int k = 0; k < N; ++k) ring[k] = hn::Xor(ring[k], flip);
+  const V m = hn::SaturatedSub(hn::SaturatedSub(p, t), best_arc<N, n, false>(ring));
+  hn::StoreU(hn::IfThenZeroElse(hn::Eq(m, hn::Zero(du8)), hn::SaturatedAdd(m, t)), du8, out);
 }
 
 #include "../common/block_lists.inl"
@@ -174,7 +178,7 @@ HWY_INLINE void classify_row(const RowWindow<N>& w, int x_begin, int x_end, V t,
   const int last = x_end - lanes;  // x_end - x_begin >= lanes
   for (int x = x_begin; x < last; x += lanes) hn::StoreU(zero, du8, out + x);
   hn::StoreU(zero, du8, out + last);
-  run_block_lists<N, n>(w, x_begin, last, lanes, t, out);
+  run_block_lists<N, n, HWY_MAX_BYTES>(w, x_begin, last, lanes, t, out);
 }
 
 // One pixel, straight from the definition: for rows narrower than a block.

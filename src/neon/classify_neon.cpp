@@ -94,12 +94,13 @@ FASTCORNER_NEON_INLINE bool cardinal_test(const RowWindow<N>& w, int x, uint8x16
                            vqsubq_u8(vqsubq_u8(p, t), dark_key)));
 }
 
-// Stage 2, on the blocks stage 1 let through, per polarity: a bright corner needs
-// min over k of max(x_k, x_k+N/2) > p + t (each opposite pair has a bright pixel) and
-// max over k of min(x_k, x_k+N/2) > p + t (some pair is all bright); dark is the dual.
+// Stage 2, on the blocks stage 1 let through: a bright corner needs min over k of
+// max(x_k, x_k+N/2) > p + t (each opposite pair has a bright pixel) and max over k of
+// min(x_k, x_k+N/2) > p + t (some pair is all bright); dark is the dual. The two exclude each
+// other; not_dark gets the lanes that are not dark candidates (0xff).
 template <int N, int kArc>
-FASTCORNER_NEON_INLINE void opposite_pairs_test(const RowWindow<N>& w, int x, uint8x16_t t,
-                                                bool& bright, bool& dark) {
+FASTCORNER_NEON_INLINE bool opposite_pairs_test(const RowWindow<N>& w, int x, uint8x16_t t,
+                                                std::uint8_t* not_dark) {
   constexpr int H = N / 2;
   const uint8x16_t p = w.centre(x);
   uint8x16_t lo = w.ring(0, x), hi = w.ring(H, x);
@@ -111,8 +112,10 @@ FASTCORNER_NEON_INLINE void opposite_pairs_test(const RowWindow<N>& w, int x, ui
     min_p = vminq_u8(min_p, vmaxq_u8(lo, hi));
     max_q = vmaxq_u8(max_q, vminq_u8(lo, hi));
   }
-  bright = any_lane(vqsubq_u8(vminq_u8(min_p, max_q), vqaddq_u8(p, t)));
-  dark = any_lane(vqsubq_u8(vqsubq_u8(p, t), vmaxq_u8(min_p, max_q)));
+  const uint8x16_t bright = vqsubq_u8(vminq_u8(min_p, max_q), vqaddq_u8(p, t));
+  const uint8x16_t dark = vqsubq_u8(vqsubq_u8(p, t), vmaxq_u8(min_p, max_q));
+  vst1q_u8(not_dark, vceqq_u8(dark, vdupq_n_u8(0)));
+  return any_lane(vorrq_u8(bright, dark));
 }
 
 // Max over the N arcs of kArc contiguous ring pixels of the min of diff[] along the arc.
@@ -135,19 +138,19 @@ FASTCORNER_NEON_INLINE uint8x16_t best_arc_min(const uint8x16_t* diff) {
   return best;
 }
 
-// Stage 3, the exact strength of one polarity for the block at x, kept where it is > t.
-// Bright stores it; dark, run after bright on the same row, keeps the larger of the two.
-template <int N, int kArc, bool kBright>
-FASTCORNER_NEON_INLINE void polarity_block(const RowWindow<N>& w, int x, uint8x16_t t,
-                                           std::uint8_t* out) {
-  const uint8x16_t p = w.centre(x);
+// Stage 3, the exact strength of the block at x, each lane in the polarity stage 2 left it,
+// kept where it is > t: the differences are p - x_k, with p and x_k inverted (255 - v) in the
+// lanes that are not dark candidates, where that is x_k - p.
+template <int N, int kArc>
+FASTCORNER_NEON_INLINE void lane_polarity_block(const RowWindow<N>& w, int x, uint8x16_t t,
+                                                const std::uint8_t* not_dark, std::uint8_t* out) {
+  const uint8x16_t flip = vld1q_u8(not_dark);
+  const uint8x16_t p = veorq_u8(w.centre(x), flip);
   uint8x16_t diff[N];
 #pragma GCC unroll 16
-  for (int k = 0; k < N; ++k)
-    diff[k] = kBright ? vqsubq_u8(w.ring(k, x), p) : vqsubq_u8(p, w.ring(k, x));
+  for (int k = 0; k < N; ++k) diff[k] = vqsubq_u8(p, veorq_u8(w.ring(k, x), flip));
   const uint8x16_t best = best_arc_min<N, kArc>(diff);
-  const uint8x16_t strength = vandq_u8(best, vcgtq_u8(best, t));
-  vst1q_u8(out, kBright ? strength : vmaxq_u8(strength, vld1q_u8(out)));
+  vst1q_u8(out, vandq_u8(best, vcgtq_u8(best, t)));
 }
 
 #include "../common/block_lists.inl"
@@ -160,7 +163,7 @@ FASTCORNER_NEON_INLINE void classify_row(const RowWindow<N>& w, int x_begin, int
   const uint8x16_t zero = vdupq_n_u8(0);
   for (int x = x_begin; x < last; x += kLanes) vst1q_u8(out + x, zero);
   vst1q_u8(out + last, zero);
-  run_block_lists<N, kArc>(w, x_begin, last, kLanes, t, out);
+  run_block_lists<N, kArc, kLanes>(w, x_begin, last, kLanes, t, out);
 }
 
 // One pixel, by the definition; for rows with fewer tested pixels than one register.

@@ -153,14 +153,16 @@ FASTCORNER_XSIMD_INLINE bool cardinal_test(const RowWindow<N>& w, int x, const B
       vmax(xsimd::ssub(bright_key, xsimd::sadd(p, t)), xsimd::ssub(xsimd::ssub(p, t), dark_key)));
 }
 
-// Stage 2, per polarity, on the blocks stage 1 let through: N/2 contiguous ring pixels hold
-// one of each opposite pair (k, k + N/2), and an arc of n > N/2 both ends of one pair. So a
-// bright corner needs min over k of max(x_k, x_k+N/2) > p + t and max over k of their min
-// > p + t; dark is the dual. A third of the exact test's cost.
+// Stage 2 on the blocks stage 1 let through: N/2 contiguous ring pixels hold one of each
+// opposite pair (k, k + N/2), and an arc of n > N/2 both ends of one pair. So a bright corner
+// needs min over k of max(x_k, x_k+N/2) > p + t and max over k of their min > p + t; dark is
+// the dual. A third of the exact test's cost. The two exclude each other; not_dark gets the
+// lanes that are not dark candidates (0xff).
 template <int N, int n, class B>
-FASTCORNER_XSIMD_INLINE void opposite_pairs_test(const RowWindow<N>& w, int x, const B& t,
-                                                 bool& bright, bool& dark) {
+FASTCORNER_XSIMD_INLINE bool opposite_pairs_test(const RowWindow<N>& w, int x, const B& t,
+                                                 std::uint8_t* not_dark) {
   constexpr int half = N / 2;
+  const B zero(static_cast<std::uint8_t>(0));
   const B p = B::load_unaligned(w.row[Circle<N>::kRadius] + x);
   B ring[N];
   load_ring<N>(w, x, ring);
@@ -169,24 +171,27 @@ FASTCORNER_XSIMD_INLINE void opposite_pairs_test(const RowWindow<N>& w, int x, c
     min_p = vmin(min_p, vmax(ring[k], ring[k + half]));
     max_q = vmax(max_q, vmin(ring[k], ring[k + half]));
   }
-  bright = any_nonzero(xsimd::ssub(vmin(min_p, max_q), xsimd::sadd(p, t)));
-  dark = any_nonzero(xsimd::ssub(xsimd::ssub(p, t), vmax(min_p, max_q)));
+  const B bright = xsimd::ssub(vmin(min_p, max_q), xsimd::sadd(p, t));
+  const B dark = xsimd::ssub(xsimd::ssub(p, t), vmax(min_p, max_q));
+  xsimd::select(dark == zero, B(static_cast<std::uint8_t>(0xff)), zero).store_unaligned(not_dark);
+  return any_nonzero(bright | dark);
 }
 
-// Stage 3, the exact strength of one polarity for the block at x: m = max(0, M - t) is
-// non-zero exactly for its corners, whose strength is m + t. Bright stores; dark, run after
-// bright on the same row, keeps the larger of the two.
-template <int N, int n, bool bright, class B>
-FASTCORNER_XSIMD_INLINE void polarity_block(const RowWindow<N>& w, int x, const B& t,
-                                            std::uint8_t* out) {
+// Stage 3, the exact strength of the block at x, each lane in the polarity stage 2 left it:
+// lanes that are not dark candidates are inverted (x -> 255 - x mirrors the strict test and
+// the score exactly in saturating arithmetic), so the dark computation gives their bright
+// strength. m = max(0, M - t) is non-zero exactly for corners, whose strength is m + t.
+template <int N, int n, class B>
+FASTCORNER_XSIMD_INLINE void lane_polarity_block(const RowWindow<N>& w, int x, const B& t,
+                                                 const std::uint8_t* not_dark, std::uint8_t* out) {
   const B zero(static_cast<std::uint8_t>(0));
-  const B p = B::load_unaligned(w.row[Circle<N>::kRadius] + x);
+  const B flip = B::load_unaligned(not_dark);
+  const B p = B::load_unaligned(w.row[Circle<N>::kRadius] + x) ^ flip;
   B ring[N];
   load_ring<N>(w, x, ring);
-  const B best = best_arc<N, n, bright>(ring);
-  const B m = bright ? xsimd::ssub(best, xsimd::sadd(p, t)) : xsimd::ssub(xsimd::ssub(p, t), best);
-  const B strength = xsimd::select(m == zero, zero, xsimd::sadd(m, t));
-  (bright ? strength : vmax(strength, B::load_unaligned(out))).store_unaligned(out);
+  for (int k = 0; k < N; ++k) ring[k] = ring[k] ^ flip;
+  const B m = xsimd::ssub(xsimd::ssub(p, t), best_arc<N, n, false>(ring));
+  xsimd::select(m == zero, zero, xsimd::sadd(m, t)).store_unaligned(out);
 }
 
 #include "../common/block_lists.inl"
@@ -200,7 +205,7 @@ FASTCORNER_XSIMD_INLINE void classify_row(const RowWindow<N>& w, int x_begin, in
   const int last = x_end - lanes;  // x_end - x_begin >= lanes
   for (int x = x_begin; x < last; x += lanes) zero.store_unaligned(out + x);
   zero.store_unaligned(out + last);
-  run_block_lists<N, n>(w, x_begin, last, lanes, t, out);
+  run_block_lists<N, n, lanes>(w, x_begin, last, lanes, t, out);
 }
 
 // One pixel, straight from the definition: for rows narrower than a block.
