@@ -95,4 +95,21 @@ std::vector<Frame> load_frames(const std::string& dir) {
   return frames;
 }
 
+bool load_ab_frames(const std::vector<std::string>& paths, std::vector<Frame>& frames, std::string& error) {
+  std::vector<Frame> own;
+  for (const std::string& path : paths) {
+    Frame frame;
+    if (!load_gray_file(path, frame, error)) {
+      error = path + ": " + error;
+      return false;
+    }
+    frame.photo = std::filesystem::path(path).stem().string();
+    frame.size = std::to_string(frame.width) + "x" + std::to_string(frame.height) + "-own";
+    own.push_back(std::move(frame));
+  }
+  frames = own;
+  for (const Frame& frame : own) frames.push_back(resample(frame, 1920, 1080));
+  return true;
+}
+
 }  // namespace fastcorner_bench

@@ -34,6 +34,11 @@ Frame resample(const Frame& source, int width, int height);
 // 1920x1080 and 3840x2160. Errors go to stderr.
 std::vector<Frame> load_frames(const std::string& dir);
 
+// The A/B tools' frames (tools/kernel_ab.cpp, tools/detector_loop.cpp): every file of `paths`
+// at its own size, then every one resampled to 1920x1080, named as load_frames names them.
+// False with the reason when a file cannot be read.
+bool load_ab_frames(const std::vector<std::string>& paths, std::vector<Frame>& frames, std::string& error);
+
 }  // namespace fastcorner_bench
 
 #endif

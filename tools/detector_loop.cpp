@@ -38,28 +38,25 @@ int main(int argc, char** argv) {
   const int iterations = std::atoi(argv[3]) > 4 ? std::atoi(argv[3]) : 4;
   fastcorner::Detector detector;
   std::vector<fastcorner::Keypoint> out(1 << 20);
-  for (int resampled = 0; resampled < 2; ++resampled) {
-    for (int i = 4; i < argc; ++i) {
-      fastcorner_bench::Frame frame;
-      std::string error;
-      if (!fastcorner_bench::load_gray_file(argv[i], frame, error)) {
-        std::fprintf(stderr, "detector_loop: %s: %s\n", argv[i], error.c_str());
-        return 1;
-      }
-      if (resampled) frame = fastcorner_bench::resample(frame, 1920, 1080);
-      const int n = resampled ? iterations / 4 : iterations;
-      fastcorner::Result r = detector.detect(frame.view(), options, out.data(), out.size());
-      if (r.status != fastcorner::Status::ok || std::strcmp(r.kernel, argv[1]) != 0) {
-        std::fprintf(stderr, "detector_loop: %s: %s (kernel %s)\n", argv[i],
-                     r.message ? r.message : "failed", r.kernel);
-        return 1;
-      }
-      const auto start = std::chrono::steady_clock::now();
-      for (int k = 0; k < n; ++k) r = detector.detect(frame.view(), options, out.data(), out.size());
-      const double ms = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() * 1e3 / n;
-      const char* slash = std::strrchr(argv[i], '/');
-      std::printf("%s %dx%d %.5f %zu\n", slash ? slash + 1 : argv[i], frame.width, frame.height, ms, r.written);
+  std::vector<fastcorner_bench::Frame> frames;
+  std::string error;
+  if (!fastcorner_bench::load_ab_frames(std::vector<std::string>(argv + 4, argv + argc), frames, error)) {
+    std::fprintf(stderr, "detector_loop: %s\n", error.c_str());
+    return 1;
+  }
+  for (const fastcorner_bench::Frame& frame : frames) {
+    const bool own = frame.size.find("-own") != std::string::npos;
+    const int n = own ? iterations : iterations / 4;
+    fastcorner::Result r = detector.detect(frame.view(), options, out.data(), out.size());
+    if (r.status != fastcorner::Status::ok || std::strcmp(r.kernel, argv[1]) != 0) {
+      std::fprintf(stderr, "detector_loop: %s: %s (kernel %s)\n", frame.photo.c_str(),
+                   r.message ? r.message : "failed", r.kernel);
+      return 1;
     }
+    const auto start = std::chrono::steady_clock::now();
+    for (int k = 0; k < n; ++k) r = detector.detect(frame.view(), options, out.data(), out.size());
+    const double ms = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() * 1e3 / n;
+    std::printf("%s %s %.5f %zu\n", frame.photo.c_str(), frame.size.c_str(), ms, r.written);
   }
   return 0;
 }

@@ -83,43 +83,39 @@ int main(int argc, char** argv) {
   std::printf("%s, %s, t = 20, kernel alone; first quartile of %d frames (a quarter of that at 1920x1080)\n",
               kernel.c_str(), p5_8 ? "5_8" : "9_16", iterations);
   double log_sum = 0;
-  int frames = 0, mismatches = 0;
-  for (int resampled = 0; resampled < 2; ++resampled) {
-    for (int i = 3; i < argc; ++i) {
-      fastcorner_bench::Frame image;
-      std::string error;
-      if (!fastcorner_bench::load_gray_file(argv[i], image, error)) {
-        std::fprintf(stderr, "kernel_ab: %s: %s\n", argv[i], error.c_str());
-        return 1;
-      }
-      if (resampled) image = fastcorner_bench::resample(image, 1920, 1080);
-      fastcorner::detail::BandJob job;
-      fastcorner::detail::set_job_geometry(pattern, image.width, job);
-      job.image = image.pixels.data();
-      job.stride = image.width;
-      job.width = image.width;
-      job.height = image.height;
-      job.t_strict = 20;
-      job.strength_stride = (image.width + 63) & ~63;
-      std::vector<std::uint8_t> old_map(16 * job.strength_stride + 128), new_map(old_map.size());
-      std::vector<double> old_times, new_times;
-      const int n = resampled ? std::max(4, iterations / 4) : iterations;
-      for (int k = 0; k < n; ++k) {  // each goes first every other time
-        if (k % 2 == 0) old_times.push_back(run_frame(old_entry, job, old_map, image.height));
-        new_times.push_back(run_frame(new_entry, job, new_map, image.height));
-        if (k % 2 != 0) old_times.push_back(run_frame(old_entry, job, old_map, image.height));
-      }
-      const bool same = std::memcmp(old_map.data(), new_map.data(), old_map.size()) == 0;
-      mismatches += !same;
-      const double old_s = first_quartile(old_times), new_s = first_quartile(new_times);
-      log_sum += std::log(new_s / old_s);
-      ++frames;
-      const char* slash = std::strrchr(argv[i], '/');
-      std::printf("%-18s %4dx%-4d old %.4f ms  new %.4f ms  new/old %.3f%s\n", slash ? slash + 1 : argv[i],
-                  image.width, image.height, old_s * 1e3, new_s * 1e3, new_s / old_s,
-                  same ? "" : "  MAPS DIFFER");
-    }
+  int frames_done = 0, mismatches = 0;
+  std::vector<fastcorner_bench::Frame> frames;
+  std::string error;
+  if (!fastcorner_bench::load_ab_frames(std::vector<std::string>(argv + 3, argv + argc), frames, error)) {
+    std::fprintf(stderr, "kernel_ab: %s\n", error.c_str());
+    return 1;
   }
-  std::printf("geometric mean new/old %.3f over %d frames\n", std::exp(log_sum / frames), frames);
+  for (const fastcorner_bench::Frame& image : frames) {
+    fastcorner::detail::BandJob job;
+    fastcorner::detail::set_job_geometry(pattern, image.width, job);
+    job.image = image.pixels.data();
+    job.stride = image.width;
+    job.width = image.width;
+    job.height = image.height;
+    job.t_strict = 20;
+    job.strength_stride = (image.width + 63) & ~63;
+    std::vector<std::uint8_t> old_map(16 * job.strength_stride + 128), new_map(old_map.size());
+    std::vector<double> old_times, new_times;
+    const bool own = image.size.find("-own") != std::string::npos;
+    const int n = own ? iterations : std::max(4, iterations / 4);
+    for (int k = 0; k < n; ++k) {  // each goes first every other time
+      if (k % 2 == 0) old_times.push_back(run_frame(old_entry, job, old_map, image.height));
+      new_times.push_back(run_frame(new_entry, job, new_map, image.height));
+      if (k % 2 != 0) old_times.push_back(run_frame(old_entry, job, old_map, image.height));
+    }
+    const bool same = std::memcmp(old_map.data(), new_map.data(), old_map.size()) == 0;
+    mismatches += !same;
+    const double old_s = first_quartile(old_times), new_s = first_quartile(new_times);
+    log_sum += std::log(new_s / old_s);
+    ++frames_done;
+    std::printf("%-13s %-12s old %.4f ms  new %.4f ms  new/old %.3f%s\n", image.photo.c_str(),
+                image.size.c_str(), old_s * 1e3, new_s * 1e3, new_s / old_s, same ? "" : "  MAPS DIFFER");
+  }
+  std::printf("geometric mean new/old %.3f over %d frames\n", std::exp(log_sum / frames_done), frames_done);
   return mismatches == 0 ? 0 : 1;
 }
