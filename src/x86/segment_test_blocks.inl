@@ -328,7 +328,9 @@ __attribute__((always_inline)) inline int block_grid(const RowWindow<N>& w, int 
 // (1.5% slower in the loop; classify_row zeroes the row first there): pieces no stage-3
 // list holds stay 0. Pieces overlap only where the lead or the last block does, and write
 // identical values there (a pixel's polarity is its own, whichever piece holds it).
-enum { kChunkBlocks = 128 };
+// A chunk is 64 blocks (a 1920-pixel row of AVX2 blocks in one chunk; as fast as 128, and
+// half the stack: the lanes' polarities of stage 2 take S bytes per piece).
+enum { kChunkBlocks = 64 };
 constexpr bool kZeroInStage1 = O::kLanes >= 32;
 
 template <int N, int n>
@@ -508,7 +510,7 @@ __attribute__((noinline)) void test_chunk(CompactChunk<N>& c, typename O::V tv) 
   // opposite pair and a dark one a pair of two dark pixels (stage 2 of run_stage_lists), so
   // where min over k of max(x_k, x_k+N/2) >= p - t a lane cannot be dark, and below it not
   // bright. Those lanes are inverted, and one dark computation serves both
-  // (lane_polarity_strength): 2 N - 1 min/max for the polarity instead of a second arc
+  // (lane_polarity_strength): N - 1 min/max for the polarity instead of a second arc
   // reduction, on port 0, the only one for 512-bit min/max.
   auto line_strength = [&](const V* line) __attribute__((always_inline)) {
     constexpr int H = N / 2;
