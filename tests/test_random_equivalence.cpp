@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "src/core/circles.hpp"
 #include "support/test_images.hpp"
 
 namespace {
@@ -121,8 +122,9 @@ TEST_P(KernelEquivalence, MatchesReferenceOnRandomImages) {
   }
 }
 
-// Rows much wider than the random images: chunk boundaries of every row driver (128 blocks
-// of 16 to 64 pixels; 16 blocks of 64 with lane compaction) and their first and last blocks
+// Rows much wider than the random images: chunk boundaries of every row driver (64 blocks
+// of 16 to 64 pixels in the x86 kernels, 128 in the NEON and portable ones, 64 blocks of 64
+// with lane compaction) and their first and last blocks
 // at every alignment. In the "all candidates" rows every pixel passes the cardinal pre-test:
 // pixels alternate between 0 and 255 so that the four cardinal ring pixels (1, 2 or 3 away)
 // always hold the other value; the compacting kernel then stages the most lanes a chunk can.
@@ -154,6 +156,71 @@ TEST_P(KernelEquivalence, MatchesReferenceOnWideRows) {
               << w << "x" << h << " offset=" << offset
               << (all_candidates ? " all candidates " : " noise ") << fctest::describe(o);
         }
+      }
+    }
+  }
+}
+
+// Rings of one arc of n pixels of one polarity and the other N - n of the other: every
+// opposite pair but the one the arc starts at holds one pixel of each, so the cardinal
+// pre-test passes for both polarities, and only the second stage (all opposite pairs) tells
+// which one the pixel can be a corner of. The kernels test each lane in that one polarity
+// (src/x86/segment_test_blocks.inl, lane_polarity_strength); here bright and dark corners,
+// and rings with one pixel too few (no corner), share blocks at every start of the arc and
+// every lane position.
+template <int N>
+void fill_one_arc_rings(fctest::OwnedImage& img, int n, int phase, std::mt19937& rng) {
+  using fastcorner::detail::Circle;
+  constexpr int r = Circle<N>::kRadius, step = 2 * r + 1;  // the rings do not overlap
+  std::uniform_int_distribution<int> contrast(25, 110);
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) img.at(x, y) = 128;
+  int config = 0;
+  for (int cy = r; cy + r < img.height; cy += step) {
+    for (int cx = r + phase; cx + r < img.width; cx += step, ++config) {
+      const int start = config % N;
+      const int kind = (config / N) % 4;  // bright arc, dark arc, each with n or n - 1 pixels
+      const int length = kind < 2 ? n : n - 1;
+      const int sign = kind % 2 == 0 ? 1 : -1;
+      const int up = contrast(rng), down = contrast(rng);
+      for (int k = 0; k < N; ++k) {
+        const bool in_arc = (k - start + N) % N < length;
+        const int v = 128 + (in_arc ? sign * up : -sign * down);
+        img.at(cx + Circle<N>::dx[k], cy + Circle<N>::dy[k]) = static_cast<std::uint8_t>(v);
+      }
+    }
+  }
+}
+
+TEST_P(KernelEquivalence, MatchesReferenceWhereThePretestPassesBothPolarities) {
+  const std::string kernel = GetParam();
+  const std::string skip = skip_reason(kernel);
+  if (!skip.empty()) GTEST_SKIP() << skip;
+  fastcorner::Detector det_kernel, det_ref;
+  std::mt19937 rng(271828);
+  const int arcs[] = {9, 10, 11, 12, 7, 5};
+  for (int pattern = 0; pattern < 6; ++pattern) {
+    for (int phase = 0; phase < 7; ++phase) {
+      for (const std::size_t offset : {std::size_t{0}, std::size_t{29}}) {
+        fctest::OwnedImage img = fctest::make_image(411, 60, 411, offset);
+        if (pattern <= 3) fill_one_arc_rings<16>(img, arcs[pattern], phase, rng);
+        else if (pattern == 4) fill_one_arc_rings<12>(img, arcs[pattern], phase, rng);
+        else fill_one_arc_rings<8>(img, arcs[pattern], phase, rng);
+        fastcorner::Options o;
+        o.pattern = static_cast<fastcorner::Pattern>(pattern);
+        o.threshold = 20;
+        for (const fastcorner::Nms nms : {fastcorner::Nms::strict, fastcorner::Nms::asymmetric,
+                                          fastcorner::Nms::none}) {
+          o.nms = nms;
+          ASSERT_TRUE(matches_reference(det_kernel, det_ref, img, o, kernel))
+              << "phase=" << phase << " offset=" << offset << " " << fctest::describe(o);
+        }
+        // the images hold corners of both polarities: the comparison above is not empty
+        std::vector<Keypoint> corners;
+        o.kernel = "reference";
+        o.nms = fastcorner::Nms::none;
+        ASSERT_TRUE(det_ref.detect(img.view(), o, corners).ok());
+        ASSERT_GT(corners.size(), 50u) << fctest::describe(o);
       }
     }
   }
