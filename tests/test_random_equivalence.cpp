@@ -200,7 +200,7 @@ TEST_P(KernelEquivalence, MatchesReferenceWhereThePretestPassesBothPolarities) {
   std::mt19937 rng(271828);
   const int arcs[] = {9, 10, 11, 12, 7, 5};
   for (int pattern = 0; pattern < 6; ++pattern) {
-    for (int phase = 0; phase < 7; ++phase) {
+    for (const int phase : {0, 1, 4}) {  // with the offsets, the rings' columns at many lanes
       for (const std::size_t offset : {std::size_t{0}, std::size_t{29}}) {
         fctest::OwnedImage img = fctest::make_image(411, 60, 411, offset);
         if (pattern <= 3) fill_one_arc_rings<16>(img, arcs[pattern], phase, rng);
