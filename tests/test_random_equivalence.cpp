@@ -168,16 +168,22 @@ TEST_P(KernelEquivalence, MatchesReferenceOnWideRows) {
 // (src/x86/segment_test_blocks.inl, lane_polarity_strength); here bright and dark corners,
 // and rings with one pixel too few (no corner), share blocks at every start of the arc and
 // every lane position.
+struct RingCentre {
+  int x, y;
+  bool corner;  // an arc of n: a corner (of the arc's polarity); of n - 1: none
+};
+
 template <int N>
-void fill_one_arc_rings(fctest::OwnedImage& img, int n, int phase, std::mt19937& rng) {
+std::vector<RingCentre> fill_one_arc_rings(fctest::OwnedImage& img, int n, int phase, std::mt19937& rng) {
   using fastcorner::detail::Circle;
   constexpr int r = Circle<N>::kRadius, step = 2 * r + 1;  // the rings do not overlap
-  std::uniform_int_distribution<int> contrast(25, 110);
+  std::uniform_int_distribution<int> contrast(25, 110);    // t = 20 below
   for (int y = 0; y < img.height; ++y)
     for (int x = 0; x < img.width; ++x) img.at(x, y) = 128;
-  int config = 0;
+  std::vector<RingCentre> centres;
   for (int cy = r; cy + r < img.height; cy += step) {
-    for (int cx = r + phase; cx + r < img.width; cx += step, ++config) {
+    for (int cx = r + phase; cx + r < img.width; cx += step) {
+      const int config = static_cast<int>(centres.size());
       const int start = config % N;
       const int kind = (config / N) % 4;  // bright arc, dark arc, each with n or n - 1 pixels
       const int length = kind < 2 ? n : n - 1;
@@ -188,8 +194,10 @@ void fill_one_arc_rings(fctest::OwnedImage& img, int n, int phase, std::mt19937&
         const int v = 128 + (in_arc ? sign * up : -sign * down);
         img.at(cx + Circle<N>::dx[k], cy + Circle<N>::dy[k]) = static_cast<std::uint8_t>(v);
       }
+      centres.push_back({cx, cy, kind < 2});
     }
   }
+  return centres;
 }
 
 TEST_P(KernelEquivalence, MatchesReferenceWhereThePretestPassesBothPolarities) {
@@ -203,9 +211,10 @@ TEST_P(KernelEquivalence, MatchesReferenceWhereThePretestPassesBothPolarities) {
     for (const int phase : {0, 1, 4}) {  // with the offsets, the rings' columns at many lanes
       for (const std::size_t offset : {std::size_t{0}, std::size_t{29}}) {
         fctest::OwnedImage img = fctest::make_image(411, 60, 411, offset);
-        if (pattern <= 3) fill_one_arc_rings<16>(img, arcs[pattern], phase, rng);
-        else if (pattern == 4) fill_one_arc_rings<12>(img, arcs[pattern], phase, rng);
-        else fill_one_arc_rings<8>(img, arcs[pattern], phase, rng);
+        const std::vector<RingCentre> centres =
+            pattern <= 3   ? fill_one_arc_rings<16>(img, arcs[pattern], phase, rng)
+            : pattern == 4 ? fill_one_arc_rings<12>(img, arcs[pattern], phase, rng)
+                           : fill_one_arc_rings<8>(img, arcs[pattern], phase, rng);
         fastcorner::Options o;
         o.pattern = static_cast<fastcorner::Pattern>(pattern);
         o.threshold = 20;
@@ -215,12 +224,17 @@ TEST_P(KernelEquivalence, MatchesReferenceWhereThePretestPassesBothPolarities) {
           ASSERT_TRUE(matches_reference(det_kernel, det_ref, img, o, kernel))
               << "phase=" << phase << " offset=" << offset << " " << fctest::describe(o);
         }
-        // the images hold corners of both polarities: the comparison above is not empty
+        // The construction does what it says: a corner at each centre with an arc of n, none
+        // with n - 1 (the kernel's keypoints equal these, as checked above).
         std::vector<Keypoint> corners;
-        o.kernel = "reference";
+        o.kernel = kernel.c_str();
         o.nms = fastcorner::Nms::none;
-        ASSERT_TRUE(det_ref.detect(img.view(), o, corners).ok());
-        ASSERT_GT(corners.size(), 50u) << fctest::describe(o);
+        ASSERT_TRUE(det_kernel.detect(img.view(), o, corners).ok());
+        std::vector<bool> is_corner(static_cast<std::size_t>(img.width) * img.height, false);
+        for (const Keypoint& c : corners) is_corner[static_cast<std::size_t>(c.y) * img.width + c.x] = true;
+        for (const RingCentre& c : centres)
+          ASSERT_EQ(is_corner[static_cast<std::size_t>(c.y) * img.width + c.x], c.corner)
+              << "centre (" << c.x << ", " << c.y << ") " << fctest::describe(o);
       }
     }
   }
