@@ -32,18 +32,21 @@ struct BufferSink {
   std::size_t capacity;
   std::size_t found = 0;
   void begin() {}
-  void push(int x, int y, int score) {
-    if (found < capacity) out[found] = Keypoint{x, y, score};
-    ++found;
+  // A span's survivors of row y, in order; those past the capacity are only counted.
+  void push(const std::int32_t* xs, int y, const std::int32_t* scores, int n) {
+    const std::size_t room = found < capacity ? capacity - found : 0;
+    const int kept = static_cast<std::size_t>(n) < room ? n : static_cast<int>(room);
+    for (int i = 0; i < kept; ++i) out[found + i] = Keypoint{xs[i], y, scores[i]};
+    found += static_cast<std::size_t>(n);
   }
 };
 struct VectorSink {
   std::vector<Keypoint>* out;
   std::size_t found = 0;
   void begin() { out->clear(); }  // only once the input is known to be valid
-  void push(int x, int y, int score) {
-    out->push_back(Keypoint{x, y, score});
-    ++found;
+  void push(const std::int32_t* xs, int y, const std::int32_t* scores, int n) {
+    for (int i = 0; i < n; ++i) out->push_back(Keypoint{xs[i], y, scores[i]});
+    found += static_cast<std::size_t>(n);
   }
 };
 
@@ -149,7 +152,7 @@ Status run_rows(Workspace& ws, const KernelEntry& kernel, const ImageView& image
                         ? default_rule(rows.strength[0], rows.strength[1], rows.strength[2],
                                        offset, x, end, xs, scores)
                         : suppress_span(rows, rule, x, end, xs, scores);
-      for (int i = 0; i < n; ++i) sink.push(xs[i], y, scores[i]);
+      sink.push(xs, y, scores, n);
     }
   };
 
