@@ -161,11 +161,11 @@ TEST_P(KernelEquivalence, MatchesReferenceOnWideRows) {
   }
 }
 
-// Rings of one arc of n pixels of one polarity and the other N - n of the other: every
-// opposite pair but the one the arc starts at holds one pixel of each, so where the arc does
-// not start at a cardinal pixel the cardinal pre-test passes for both polarities (not for
-// 12_16, which asks three of the four), and only the second stage (all opposite pairs) tells
-// which one the pixel can be a corner of. The kernels test each lane in that one polarity
+// Rings of one arc of n pixels of one polarity and the other N - n of the other: the arc
+// holds both pixels of n - N/2 opposite pairs, and every other pair holds one pixel of each
+// polarity. So where neither cardinal pair is one of the arc's, the cardinal pre-test passes
+// for both polarities (never for 12_16, which asks three of the four), and only the second
+// stage (all opposite pairs) tells which one the pixel can be a corner of. The kernels test each lane in that one polarity
 // (src/x86/segment_test_blocks.inl, lane_polarity_strength); here bright and dark corners,
 // and rings with one pixel too few (no corner), share blocks at every start of the arc and
 // every lane position.
