@@ -269,29 +269,39 @@ __attribute__((always_inline)) inline void opposite_pairs_candidates(const RowWi
   dark = O::subs(O::subs(p, tv), O::max(min_p, max_q));    // non-zero: may be dark
 }
 
+// The exact strength of lanes each tested in one polarity, from the centre p and the ring
+// bytes: `not_dark` is 0xff in the lanes that cannot be dark corners. Those lanes are
+// inverted (x -> 255 - x, an exact mirror of the strict test and of the score in saturating
+// arithmetic: 255 - sat_sub(p, t) = sat_add(255 - p, t)), so the one dark computation gives
+// their bright strength. max(0, M - t) is subs(p - t, best dark arc), non-zero exactly for
+// corners (SPEC section 3), whose strength is then m + t. The inversions are XORs, which
+// issue beside the min/max (port 5 for AVX2, ports 0 and 5 at 512 bits).
+template <int N, int n>
+__attribute__((always_inline)) inline typename O::V strength_in_own_polarity(typename O::V p,
+                                                                             const typename O::V* ring,
+                                                                             typename O::V not_dark,
+                                                                             typename O::V tv) {
+  using V = typename O::V;
+  V x[N];
+  for (int k = 0; k < N; ++k) x[k] = O::bit_xor(ring[k], not_dark);
+  const V m = O::subs(O::subs(O::bit_xor(p, not_dark), tv), best_arc<N, n, false>(x));
+  return O::keep_nonzero(m, O::adds(m, tv));
+}
+
 // Stage 3, the exact strength of the W pixels starting at x, each lane in the one polarity
 // stage 2 left it: stage 2's two conditions exclude each other (bright needs
 // min(minP, maxQ) > p + t, dark max(minP, maxQ) < p - t, and p + t >= p - t), so no lane is
-// a candidate of both. `not_dark` is 0xff in the lanes that are not dark candidates; those
-// lanes are inverted (x -> 255 - x, an exact mirror of the strict test and of the score in
-// saturating arithmetic: 255 - sat_sub(p, t) = sat_add(255 - p, t)), so the one dark
-// computation gives the bright strength there. max(0, M - t) is subs(p - t, best dark arc),
-// non-zero exactly for corners (SPEC section 3), whose strength is then m + t. Lanes that
-// are candidates of neither polarity come out 0. The inversions are XORs, which AVX2 issues
-// on port 5 beside the min/max of ports 0 and 1; one pass per block instead of one per
-// polarity and block.
+// a candidate of both, and `not_dark` (0xff where not a dark candidate) is stage 2's dark
+// result compared with zero. Lanes that are candidates of neither come out 0. One pass per
+// block instead of one per polarity and block.
 template <int N, int n, class At>
 __attribute__((always_inline)) inline typename O::V lane_polarity_strength(const RowWindow<N>& w,
                                                                            const At& at,
                                                                            typename O::V tv,
                                                                            typename O::V not_dark) {
-  using V = typename O::V;
-  const V p = O::bit_xor(load_centre<N>(w, at), not_dark);
-  V ring[N];
+  typename O::V ring[N];
   load_ring_all<N>(w, at, ring, std::make_integer_sequence<int, N>());
-  for (int k = 0; k < N; ++k) ring[k] = O::bit_xor(ring[k], not_dark);
-  const V m = O::subs(O::subs(p, tv), best_arc<N, n, false>(ring));
-  return O::keep_nonzero(m, O::adds(m, tv));
+  return strength_in_own_polarity<N, n>(load_centre<N>(w, at), ring, not_dark, tv);
 }
 
 // Where a row's grid of blocks starts: at the first x >= x_begin whose centre vector is
@@ -509,19 +519,14 @@ __attribute__((noinline)) void test_chunk(CompactChunk<N>& c, typename O::V tv) 
   // Each lane is tested in one polarity only: a bright corner has a bright pixel in every
   // opposite pair and a dark one a pair of two dark pixels (stage 2 of run_stage_lists), so
   // where min over k of max(x_k, x_k+N/2) >= p - t a lane cannot be dark, and below it not
-  // bright. Those lanes are inverted, and one dark computation serves both
-  // (lane_polarity_strength): N - 1 min/max for the polarity instead of a second arc
-  // reduction, on port 0, the only one for 512-bit min/max.
+  // bright (strength_in_own_polarity): N - 1 min/max for the polarity instead of a second
+  // arc reduction, on port 0, the only one for 512-bit min/max.
   auto line_strength = [&](const V* line) __attribute__((always_inline)) {
     constexpr int H = N / 2;
     const V p = line[N];
     V min_p = O::max(line[0], line[H]);
     for (int k = 1; k < H; ++k) min_p = O::min(min_p, O::max(line[k], line[k + H]));
-    const V not_dark = O::zero_lanes(O::subs(O::subs(p, tv), min_p));
-    V ring[N];
-    for (int k = 0; k < N; ++k) ring[k] = O::bit_xor(line[k], not_dark);
-    const V m = O::subs(O::subs(O::bit_xor(p, not_dark), tv), best_arc<N, n, false>(ring));
-    return O::keep_nonzero(m, O::adds(m, tv));
+    return strength_in_own_polarity<N, n>(p, line, O::zero_lanes(O::subs(O::subs(p, tv), min_p)), tv);
   };
   V line[N + 1];
 #pragma GCC unroll 17
