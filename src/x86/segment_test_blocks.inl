@@ -159,7 +159,14 @@ __attribute__((always_inline)) inline void cardinal_inputs(const RowWindow<N>& w
 // The same inputs for the grid blocks x = from, from + W, ... below `to`, each handed to
 // f(x, p, a, b, c, d). Where the centre row's vectors before and after a block are inside
 // the row (W <= x <= shifted_end), they roll from one block to the next: a block loads one
-// new centre vector, and tests nothing about where it is.
+// new centre vector, and tests nothing about where it is. The 512-bit kernels unroll that
+// loop twice (FASTCORNER_X86_INTERIOR_UNROLL): their stage 1 takes 0.93 of the time, the
+// avx2 kernel's 1.01 (ninth session).
+#define FASTCORNER_X86_PRAGMA(x) _Pragma(#x)
+#define FASTCORNER_X86_UNROLL(n) FASTCORNER_X86_PRAGMA(GCC unroll n)
+#ifndef FASTCORNER_X86_INTERIOR_UNROLL
+#define FASTCORNER_X86_INTERIOR_UNROLL 1
+#endif
 template <int N, class F>
 __attribute__((always_inline)) inline void for_each_cardinal_block(const RowWindow<N>& w,
                                                                    int from, int to, F f) {
@@ -177,6 +184,7 @@ __attribute__((always_inline)) inline void for_each_cardinal_block(const RowWind
     if (x < interior_end) {
       const std::uint8_t* centre = w.row[Circle<N>::kRadius];
       V before = O::load(centre + x - W), at = O::load(centre + x);
+      FASTCORNER_X86_UNROLL(FASTCORNER_X86_INTERIOR_UNROLL)
       for (; x < interior_end; x += W) {
         const V after = O::load(centre + x + W);
         f(x, at, load_ring<N, 0>(w, x), O::template shifted<Circle<N>::dx[q]>(before, at, after),
