@@ -49,3 +49,10 @@ if(TARGET Eigen3::Eigen)
 else()
   message(STATUS "tools: Eigen3 not found (libeigen3-dev), repeatability is not built")
 endif()
+
+# The instruction throughputs docs/kernels-x86.md argues from, measured on this CPU (inline
+# x86-64 assembly, so x86-64 only).
+if(FASTCORNER_X86 AND CMAKE_SIZEOF_VOID_P EQUAL 8)
+  add_executable(port_throughput port_throughput.cpp)
+  target_compile_options(port_throughput PRIVATE -Wall -Wextra)
+endif()
