@@ -160,9 +160,8 @@ __attribute__((always_inline)) inline void cardinal_inputs(const RowWindow<N>& w
 // f(x, p, a, b, c, d). Where the centre row's vectors before and after a block are inside
 // the row (W <= x <= shifted_end), they roll from one block to the next: a block loads one
 // new centre vector, and tests nothing about where it is. The 512-bit kernels unroll that
-// loop twice (FASTCORNER_X86_INTERIOR_UNROLL), so the three vectors change registers
-// without copies: their stage 1 alone takes 0.90 to 0.94 of the time; the avx2 kernel took
-// 1.007 (ninth session, docs/kernels-x86.md).
+// loop twice (FASTCORNER_X86_INTERIOR_UNROLL): their stage 1 alone then takes 0.90 to 0.94
+// of the time, the avx2 kernel 1.007 of it (ninth session, docs/kernels-x86.md).
 #define FASTCORNER_X86_PRAGMA(x) _Pragma(#x)
 #define FASTCORNER_X86_UNROLL(n) FASTCORNER_X86_PRAGMA(GCC unroll n)
 #ifndef FASTCORNER_X86_INTERIOR_UNROLL
