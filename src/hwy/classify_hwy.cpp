@@ -54,43 +54,32 @@ HWY_INLINE bool any_nonzero(V v) {
   return !hn::AllTrue(du8, hn::Eq(v, hn::Zero(du8)));
 }
 
-// Within an arc, "all brighter" needs the arc's min ("all darker" its max); across arcs the
-// best is the max (the min for dark).
-template <bool bright>
-HWY_INLINE V within(V a, V b) {
-  return bright ? hn::Min(a, b) : hn::Max(a, b);
-}
-template <bool bright>
-HWY_INLINE V across(V a, V b) {
-  return bright ? hn::Max(a, b) : hn::Min(a, b);
-}
-
-// The best arc of n contiguous ring pixels (circularly): bright, the max over arcs of the
-// arc's min; dark, the min over arcs of the arc's max. An arc of odd length L + 1 is a run
-// of even length L at an even index plus one neighbour; an arc of even length L + 2 is such
-// a run plus the next pair, or plus both neighbours.
-template <int N, int n, bool bright>
-HWY_INLINE V best_arc(const V* x) {
+// The best dark arc of n contiguous ring pixels (circularly): the min over arcs of the
+// arc's max (the one reduction: bright lanes come to it inverted). An arc of odd length
+// L + 1 is a run of even length L at an even index plus one neighbour; an arc of even length
+// L + 2 is such a run plus the next pair, or plus both neighbours.
+template <int N, int n>
+HWY_INLINE V best_dark_arc(const V* x) {
   constexpr int half = N / 2;
   constexpr int L = n % 2 != 0 ? n - 1 : n - 2;
   static_assert(L >= 4 && L <= 10 && L % 2 == 0, "pattern outside 5_8 .. 12_16");
   V pair[half], four[half], run[half];
-  for (int i = 0; i < half; ++i) pair[i] = within<bright>(x[2 * i], x[2 * i + 1]);
-  for (int i = 0; i < half; ++i) four[i] = within<bright>(pair[i], pair[(i + 1) % half]);
+  for (int i = 0; i < half; ++i) pair[i] = hn::Max(x[2 * i], x[2 * i + 1]);
+  for (int i = 0; i < half; ++i) four[i] = hn::Max(pair[i], pair[(i + 1) % half]);
   for (int i = 0; i < half; ++i) {
     if (L == 4) run[i] = four[i];
-    else if (L == 6) run[i] = within<bright>(four[i], pair[(i + 2) % half]);
-    else if (L == 8) run[i] = within<bright>(four[i], four[(i + 2) % half]);
-    else run[i] = within<bright>(within<bright>(four[i], four[(i + 2) % half]), pair[(i + 4) % half]);
+    else if (L == 6) run[i] = hn::Max(four[i], pair[(i + 2) % half]);
+    else if (L == 8) run[i] = hn::Max(four[i], four[(i + 2) % half]);
+    else run[i] = hn::Max(hn::Max(four[i], four[(i + 2) % half]), pair[(i + 4) % half]);
   }
   V best = run[0];
   for (int i = 0; i < half; ++i) {
     const V left = x[(2 * i + N - 1) % N];  // the pixel before run i
     const V right = x[(2 * i + L) % N];     // the pixel after it
-    const V ext = n % 2 != 0 ? across<bright>(left, right)
-                             : across<bright>(pair[(i + L / 2) % half], within<bright>(left, right));
-    const V arc = within<bright>(run[i], ext);
-    best = i == 0 ? arc : across<bright>(best, arc);
+    const V ext = n % 2 != 0 ? hn::Min(left, right)
+                             : hn::Min(pair[(i + L / 2) % half], hn::Max(left, right));
+    const V arc = hn::Max(run[i], ext);
+    best = i == 0 ? arc : hn::Min(best, arc);
   }
   return best;
 }
@@ -162,7 +151,7 @@ HWY_INLINE void lane_polarity_block(const RowWindow<N>& w, int x, V t, const std
   V ring[N];
   load_ring<N>(w, x, ring);
   for (int k = 0; k < N; ++k) ring[k] = hn::Xor(ring[k], flip);
-  const V m = hn::SaturatedSub(hn::SaturatedSub(p, t), best_arc<N, n, false>(ring));
+  const V m = hn::SaturatedSub(hn::SaturatedSub(p, t), best_dark_arc<N, n>(ring));
   hn::StoreU(hn::IfThenZeroElse(hn::Eq(m, hn::Zero(du8)), hn::SaturatedAdd(m, t)), du8, out);
 }
 

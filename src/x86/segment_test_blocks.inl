@@ -40,38 +40,28 @@ struct RowWindow {
   }
 };
 
-// The two reductions of a polarity: within an arc ("all brighter" needs the arc's min,
-// "all darker" its max), then across arcs (the best arc: max for bright, min for dark).
-template <bool bright>
-__attribute__((always_inline)) inline typename O::V within(typename O::V a, typename O::V b) {
-  return bright ? O::min(a, b) : O::max(a, b);
-}
-template <bool bright>
-__attribute__((always_inline)) inline typename O::V across(typename O::V a, typename O::V b) {
-  return bright ? O::max(a, b) : O::min(a, b);
-}
-
-// bright: max over the N arcs of n contiguous ring pixels of the min of x along the arc;
-// dark: min over the arcs of the max. Every arc of odd length L + 1 contains an arc of even
-// length L that starts at an even index; even arcs of length L + 2 are that plus the next
-// pair, or that plus both neighbours. So only N/2 runs of each even length are formed.
-template <int N, int n, bool bright>
-__attribute__((always_inline)) inline typename O::V best_arc(const typename O::V* x) {
+// The best dark arc: min over the N arcs of n contiguous ring pixels of the max of x along
+// the arc (the one reduction: bright lanes come to it inverted, strength_in_own_polarity).
+// Every arc of odd length L + 1 contains an arc of even length L that starts at an even
+// index; even arcs of length L + 2 are that plus the next pair, or that plus both
+// neighbours. So only N/2 runs of each even length are formed.
+template <int N, int n>
+__attribute__((always_inline)) inline typename O::V best_dark_arc(const typename O::V* x) {
   using V = typename O::V;
   constexpr int H = N / 2;
   constexpr int L = (n % 2 != 0) ? n - 1 : n - 2;  // even run length at even starts
   static_assert(L >= 4 && L <= 10 && L % 2 == 0, "pattern outside 5_8 .. 12_16");
   V m2[H], m4[H], run[H];
-  for (int i = 0; i < H; ++i) m2[i] = within<bright>(x[2 * i], x[2 * i + 1]);
-  for (int i = 0; i < H; ++i) m4[i] = within<bright>(m2[i], m2[(i + 1) % H]);
+  for (int i = 0; i < H; ++i) m2[i] = O::max(x[2 * i], x[2 * i + 1]);
+  for (int i = 0; i < H; ++i) m4[i] = O::max(m2[i], m2[(i + 1) % H]);
   if (L == 4) {
     for (int i = 0; i < H; ++i) run[i] = m4[i];
   } else if (L == 6) {
-    for (int i = 0; i < H; ++i) run[i] = within<bright>(m4[i], m2[(i + 2) % H]);
+    for (int i = 0; i < H; ++i) run[i] = O::max(m4[i], m2[(i + 2) % H]);
   } else {
-    for (int i = 0; i < H; ++i) run[i] = within<bright>(m4[i], m4[(i + 2) % H]);  // eights
+    for (int i = 0; i < H; ++i) run[i] = O::max(m4[i], m4[(i + 2) % H]);  // eights
     if (L == 10)
-      for (int i = 0; i < H; ++i) run[i] = within<bright>(run[i], m2[(i + 4) % H]);
+      for (int i = 0; i < H; ++i) run[i] = O::max(run[i], m2[(i + 4) % H]);
   }
   V best = run[0];
   for (int i = 0; i < H; ++i) {
@@ -79,13 +69,13 @@ __attribute__((always_inline)) inline typename O::V best_arc(const typename O::V
     const V after = x[(2 * i + L) % N];       // extends it to the right
     V ext;
     if (n % 2 != 0) {
-      ext = across<bright>(before, after);  // arcs 2i-1 .. 2i+L-1 and 2i .. 2i+L
+      ext = O::min(before, after);  // arcs 2i-1 .. 2i+L-1 and 2i .. 2i+L
     } else {
       // arcs 2i .. 2i+L+1 (the next pair) and 2i-1 .. 2i+L (both neighbours)
-      ext = across<bright>(m2[(i + L / 2) % H], within<bright>(before, after));
+      ext = O::min(m2[(i + L / 2) % H], O::max(before, after));
     }
-    const V arc = within<bright>(run[i], ext);
-    best = i == 0 ? arc : across<bright>(best, arc);
+    const V arc = O::max(run[i], ext);
+    best = i == 0 ? arc : O::min(best, arc);
   }
   return best;
 }
@@ -292,7 +282,7 @@ __attribute__((always_inline)) inline typename O::V strength_in_own_polarity(typ
   using V = typename O::V;
   V x[N];
   for (int k = 0; k < N; ++k) x[k] = O::bit_xor(ring[k], not_dark);
-  const V m = O::subs(O::subs(O::bit_xor(p, not_dark), tv), best_arc<N, n, false>(x));
+  const V m = O::subs(O::subs(O::bit_xor(p, not_dark), tv), best_dark_arc<N, n>(x));
   return O::keep_nonzero(m, O::adds(m, tv));
 }
 

@@ -83,43 +83,32 @@ FASTCORNER_XSIMD_INLINE bool any_nonzero(const B& v) {
   return !xsimd::all(v == B(static_cast<std::uint8_t>(0)));
 }
 
-// Within an arc, "all brighter" needs the arc's min ("all darker" its max); across arcs the
-// best is the max (the min for dark).
-template <bool bright, class B>
-FASTCORNER_XSIMD_INLINE B within(const B& a, const B& b) {
-  return bright ? vmin(a, b) : vmax(a, b);
-}
-template <bool bright, class B>
-FASTCORNER_XSIMD_INLINE B across(const B& a, const B& b) {
-  return bright ? vmax(a, b) : vmin(a, b);
-}
-
-// The best arc of n contiguous ring pixels (circularly): bright, the max over arcs of the
-// arc's min; dark, the min over arcs of the arc's max. An arc of odd length L + 1 is a run
-// of even length L at an even index plus one neighbour; an arc of even length L + 2 is such
-// a run plus the next pair, or plus both neighbours.
-template <int N, int n, bool bright, class B>
-FASTCORNER_XSIMD_INLINE B best_arc(const B* x) {
+// The best dark arc of n contiguous ring pixels (circularly): the min over arcs of the
+// arc's max (the one reduction: bright lanes come to it inverted). An arc of odd length
+// L + 1 is a run of even length L at an even index plus one neighbour; an arc of even length
+// L + 2 is such a run plus the next pair, or plus both neighbours.
+template <int N, int n, class B>
+FASTCORNER_XSIMD_INLINE B best_dark_arc(const B* x) {
   constexpr int half = N / 2;
   constexpr int L = n % 2 != 0 ? n - 1 : n - 2;
   static_assert(L >= 4 && L <= 10 && L % 2 == 0, "pattern outside 5_8 .. 12_16");
   B pair[half], four[half], run[half];
-  for (int i = 0; i < half; ++i) pair[i] = within<bright>(x[2 * i], x[2 * i + 1]);
-  for (int i = 0; i < half; ++i) four[i] = within<bright>(pair[i], pair[(i + 1) % half]);
+  for (int i = 0; i < half; ++i) pair[i] = vmax(x[2 * i], x[2 * i + 1]);
+  for (int i = 0; i < half; ++i) four[i] = vmax(pair[i], pair[(i + 1) % half]);
   for (int i = 0; i < half; ++i) {
     if (L == 4) run[i] = four[i];
-    else if (L == 6) run[i] = within<bright>(four[i], pair[(i + 2) % half]);
-    else if (L == 8) run[i] = within<bright>(four[i], four[(i + 2) % half]);
-    else run[i] = within<bright>(within<bright>(four[i], four[(i + 2) % half]), pair[(i + 4) % half]);
+    else if (L == 6) run[i] = vmax(four[i], pair[(i + 2) % half]);
+    else if (L == 8) run[i] = vmax(four[i], four[(i + 2) % half]);
+    else run[i] = vmax(vmax(four[i], four[(i + 2) % half]), pair[(i + 4) % half]);
   }
   B best = run[0];
   for (int i = 0; i < half; ++i) {
     const B left = x[(2 * i + N - 1) % N];  // the pixel before run i
     const B right = x[(2 * i + L) % N];     // the pixel after it
-    const B ext = n % 2 != 0 ? across<bright>(left, right)
-                             : across<bright>(pair[(i + L / 2) % half], within<bright>(left, right));
-    const B arc = within<bright>(run[i], ext);
-    best = i == 0 ? arc : across<bright>(best, arc);
+    const B ext = n % 2 != 0 ? vmin(left, right)
+                             : vmin(pair[(i + L / 2) % half], vmax(left, right));
+    const B arc = vmax(run[i], ext);
+    best = i == 0 ? arc : vmin(best, arc);
   }
   return best;
 }
@@ -190,7 +179,7 @@ FASTCORNER_XSIMD_INLINE void lane_polarity_block(const RowWindow<N>& w, int x, c
   B ring[N];
   load_ring<N>(w, x, ring);
   for (int k = 0; k < N; ++k) ring[k] = ring[k] ^ flip;
-  const B m = xsimd::ssub(xsimd::ssub(p, t), best_arc<N, n, false>(ring));
+  const B m = xsimd::ssub(xsimd::ssub(p, t), best_dark_arc<N, n>(ring));
   xsimd::select(m == zero, zero, xsimd::sadd(m, t)).store_unaligned(out);
 }
 
