@@ -39,13 +39,16 @@ constexpr ClassifyBandFn kAvx512 = nullptr;
 // The NMS of the default rule at a kernel's own width, so that a process that forces a
 // kernel runs no wider instruction: the 512-bit kernels' own, 64 pixels per step (built
 // with the avx512 kernel), and the 128-bit ones' baseline, 16 pixels per SSE2 step
-// (src/core/suppress.cpp). The others use the CPU's choice (strict_suppressor: AVX2).
+// (src/core/suppress.cpp). The others use the CPU's choice (strict_nms: AVX2).
 #ifdef FASTCORNER_WITH_AVX512
-constexpr SuppressStrictFn kSuppress512 = &avx512::suppress_strict_threshold;
+constexpr StrictNms kSuppress512{&avx512::suppress_strict_steps, &avx512::mark_nonzero_steps};
 #else
-constexpr SuppressStrictFn kSuppress512 = nullptr;
+constexpr StrictNms kSuppress512{nullptr, nullptr};
 #endif
-constexpr SuppressStrictFn kSuppress128 = &suppress_strict_threshold_baseline;
+constexpr StrictNms kSuppress128{&suppress_strict_steps_baseline, &mark_nonzero_steps_baseline};
+// The hand-written x86 kernels mark the steps of the map that hold a strength as they store
+// them (BandJob::nonzero_steps), which spares the NMS a scan of the whole map.
+constexpr bool kMarksSteps = true;
 #ifdef FASTCORNER_WITH_AVX2
 constexpr ClassifyBandFn kAvx2 = &avx2::classify_band;
 #else
@@ -154,9 +157,10 @@ const KernelEntry kRegistry[] = {
     // without compaction does the same work per cycle on blocks that pass the pre-tests more
     // often (0.96x to 0.99x).
     {"avx512-vbmi2", "x86 AVX-512 VBMI2, 64 pixels per step, candidate lanes compacted",
-     kAvx512Vbmi2, has_avx512vbmi2, true, kSuppress512},
-    {"avx2", "x86 AVX2, 32 pixels per step", kAvx2, has_avx2, true},
-    {"avx512", "x86 AVX-512BW, 64 pixels per step", kAvx512, has_avx512bw, true, kSuppress512},
+     kAvx512Vbmi2, has_avx512vbmi2, true, kSuppress512, kMarksSteps},
+    {"avx2", "x86 AVX2, 32 pixels per step", kAvx2, has_avx2, true, {}, kMarksSteps},
+    {"avx512", "x86 AVX-512BW, 64 pixels per step", kAvx512, has_avx512bw, true, kSuppress512,
+     kMarksSteps},
     {"xsimd-avx2", "xsimd on x86 AVX2, 32 pixels per step (portable)", kXsimdAvx2, has_avx2, true},
     {"hwy-avx2", "Google Highway, AVX2 target, 32 pixels per step (portable)", kHwyAvx2,
      has_avx2, true},
@@ -164,7 +168,7 @@ const KernelEntry kRegistry[] = {
      has_xsimd_avx512, true, kSuppress512},
     {"hwy-avx3", "Google Highway, AVX3 target (AVX-512), 64 pixels per step (portable)",
      kHwyAvx3, has_hwy_avx3, true, kSuppress512},
-    {"sse2", "x86 SSE2, 16 pixels per step", kSse2, has_sse2, true, kSuppress128},
+    {"sse2", "x86 SSE2, 16 pixels per step", kSse2, has_sse2, true, kSuppress128, kMarksSteps},
     {"xsimd-sse2", "xsimd on x86 SSE2, 16 pixels per step (portable)", kXsimdSse2, has_sse2, true,
      kSuppress128},
     {"hwy-sse4", "Google Highway, SSE4 target, 16 pixels per step (portable)", kHwySse4,
@@ -224,12 +228,14 @@ const KernelEntry* find_kernel(const char* name) noexcept {
   return nullptr;
 }
 
-SuppressStrictFn strict_suppressor() noexcept {
+StrictNms strict_nms() noexcept {
 #ifdef FASTCORNER_WITH_AVX2
-  static const SuppressStrictFn chosen = has_avx2() ? &avx2::suppress_strict_threshold : nullptr;
+  static const StrictNms chosen =
+      has_avx2() ? StrictNms{&avx2::suppress_strict_steps, &avx2::mark_nonzero_steps}
+                 : StrictNms{nullptr, nullptr};
   return chosen;
 #else
-  return nullptr;
+  return StrictNms{nullptr, nullptr};
 #endif
 }
 

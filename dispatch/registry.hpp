@@ -16,10 +16,13 @@ struct KernelEntry {
   ClassifyBandFn classify;  // nullptr when not compiled in
   bool (*supported)();      // can this CPU run it
   bool auto_eligible;       // may "auto" pick it (the reference oracle may not)
-  // The default NMS rule for this kernel's frames when it has one of its own width (the
-  // 512-bit and the 128-bit kernels); nullptr: the CPU's choice (strict_suppressor in
+  // The default NMS rule and marks for this kernel's frames when it has them at its own
+  // width (the 512-bit and the 128-bit kernels); nullptrs: the CPU's choice (strict_nms in
   // dispatch/kernels.hpp, AVX2 where the CPU has it).
-  SuppressStrictFn suppress = nullptr;
+  StrictNms suppress{nullptr, nullptr};
+  // Does the kernel mark the steps of its strength rows (BandJob::nonzero_steps)? If not,
+  // the detector marks them with suppress.mark before the NMS.
+  bool marks_steps = false;
 };
 
 std::size_t registry_size() noexcept;

@@ -1,8 +1,10 @@
-// The implementations of the default NMS rule (threshold score, strict NMS) against the
-// rule written out pixel by pixel: the SSE2/portable baseline, where the CPU has one the ISA
-// version (AVX2) that suppress_span picks, and the 512-bit kernels' own (AVX-512). Every
-// kernel's output goes through one of them, and on a given machine the kernel tests never
-// run some of them, so this test runs each.
+// The implementations of the default NMS rule (threshold score, strict NMS) and of the marks
+// it runs on (the 64-pixel steps of the map that hold a strength) against both written out
+// pixel by pixel: the SSE2/portable baseline, where the CPU has one the ISA version (AVX2)
+// the detector picks, and the 512-bit kernels' own (AVX-512). Every kernel's output goes
+// through one of them, and on a given machine the kernel tests never run some of them, so
+// this test runs each. Then the marks the hand-written x86 kernels make themselves, which
+// must be exact.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,15 +14,17 @@
 
 #include "dispatch/kernels.hpp"
 #include "dispatch/registry.hpp"
+#include "src/core/patterns.hpp"
 #include "src/core/suppress.hpp"
+#include "support/test_images.hpp"
 
 namespace {
 
-using fastcorner::SuppressStrictFn;
+using fastcorner::StrictNms;
 
 struct Map {  // three rows of a strength map, zero-padded like the detector's
   enum { kPad = 64 };
-  int width;
+  int width;  // a multiple of 64, as the detector's map rows
   std::vector<std::uint8_t> bytes;
   Map(int w) : width(w), bytes(3 * (w + 2 * kPad)) {}
   std::uint8_t* row(int r) { return bytes.data() + r * (width + 2 * kPad) + kPad; }
@@ -44,54 +48,125 @@ int oracle(Map& m, int offset, int x_begin, int x_end, std::vector<int>& xs, std
   return static_cast<int>(xs.size());
 }
 
-void check(SuppressStrictFn fn, const char* name) {
+// The marks of a row written out: bit b % 64 of word b / 64 iff step b holds a non-zero
+// byte; a word more than the steps need, as the detector keeps.
+std::vector<std::uint64_t> marks_of(const std::uint8_t* row, int width) {
+  std::vector<std::uint64_t> words(width / 64 / 64 + 1, 0);
+  for (int x = 0; x < width; ++x)
+    if (row[x] != 0) words[x / 4096] |= std::uint64_t{1} << (x / 64 % 64);
+  return words;
+}
+
+void check(StrictNms nms, const char* name) {
   std::mt19937 rng(12345);
   for (int round = 0; round < 3000; ++round) {
-    // whole words, up to a span
-    const int width = 8 * static_cast<int>(1 + rng() % (fastcorner::detail::kSuppressSpan / 8));
+    // whole steps of 64, up to three words of marks one time in eight
+    const int most = round % 8 == 0 ? 3 * 4096 : 2048;
+    const int width = 64 * static_cast<int>(1 + rng() % (most / 64));
     Map m(width);
-    const int density = static_cast<int>(rng() % 100);    // percent of non-zero cells
-    const int top = 1 + static_cast<int>(rng() % 255);    // largest strength
+    const int density = static_cast<int>(rng() % 100);  // percent of non-zero cells
+    const bool sparse = rng() % 2 != 0;                  // or per ten thousand
+    const int top = 1 + static_cast<int>(rng() % 255);  // largest strength
     for (int r = 0; r < 3; ++r)
       for (int x = 0; x < width; ++x)
-        if (static_cast<int>(rng() % 100) < density) m.row(r)[x] = static_cast<std::uint8_t>(1 + rng() % top);
+        if (static_cast<int>(rng() % (sparse ? 10000 : 100)) < density)
+          m.row(r)[x] = static_cast<std::uint8_t>(1 + rng() % top);
     const int offset = static_cast<int>(rng() % 2);  // 1 strict, 0 inclusive
     std::vector<int> want_x, want_s;
-    const int want = oracle(m, offset, 0, width, want_x, want_s);
-    std::vector<std::int32_t> xs(width), scores(width);
-    const int got = fn(m.row(0), m.row(1), m.row(2), offset, 0, width, xs.data(), scores.data());
-    ASSERT_EQ(got, want) << name << " width " << width << " round " << round;
-    for (int i = 0; i < got; ++i) {
-      ASSERT_EQ(xs[i], want_x[i]) << name << " round " << round;
-      ASSERT_EQ(scores[i], want_s[i]) << name << " round " << round;
+    oracle(m, offset, 0, width, want_x, want_s);
+    const std::vector<std::uint64_t> want_marks = marks_of(m.row(1), width);
+    std::vector<std::uint64_t> marks(want_marks.size(), 0);
+    nms.mark(m.row(1), width / 64, marks.data());
+    ASSERT_EQ(marks, want_marks) << name << " marks, width " << width << " round " << round;
+    // the rule over the marked steps, a word of marks at a time, as the detector runs it
+    std::vector<std::int32_t> xs(fastcorner::detail::kSuppressSpan), scores(xs.size());
+    std::vector<int> got_x, got_s;
+    for (std::size_t i = 0; i < marks.size(); ++i) {
+      const int n = nms.suppress(m.row(0), m.row(1), m.row(2), offset, static_cast<int>(4096 * i),
+                                 marks[i], xs.data(), scores.data());
+      got_x.insert(got_x.end(), xs.begin(), xs.begin() + n);
+      got_s.insert(got_s.end(), scores.begin(), scores.begin() + n);
     }
+    ASSERT_EQ(got_x, want_x) << name << " width " << width << " round " << round;
+    ASSERT_EQ(got_s, want_s) << name << " width " << width << " round " << round;
   }
 }
 
-int baseline(const std::uint8_t* up, const std::uint8_t* cur, const std::uint8_t* down, int offset,
-             int x_begin, int x_end, std::int32_t* xs, std::int32_t* scores) {
-  return fastcorner::detail::suppress_strict_threshold_baseline(up, cur, down, offset, x_begin,
-                                                                x_end, xs, scores);
+TEST(SuppressStrict, BaselineEqualsTheRule) {
+  check(StrictNms{&fastcorner::detail::suppress_strict_steps_baseline,
+                  &fastcorner::detail::mark_nonzero_steps_baseline},
+        "baseline");
 }
 
-TEST(SuppressStrict, BaselineEqualsTheRule) { check(&baseline, "baseline"); }
-
 TEST(SuppressStrict, TheChosenIsaVersionEqualsTheRule) {
-  const SuppressStrictFn chosen = fastcorner::detail::strict_suppressor();
-  if (chosen == nullptr) GTEST_SKIP() << "no ISA version for this CPU and build: the baseline runs";
+  const StrictNms chosen = fastcorner::detail::strict_nms();
+  if (chosen.suppress == nullptr) GTEST_SKIP() << "no ISA version for this CPU and build: the baseline runs";
   check(chosen, "ISA version");
 }
 
 TEST(SuppressStrict, TheKernelsOwnVersionsEqualTheRule) {
-  std::vector<SuppressStrictFn> checked;  // several kernels share one
+  std::vector<fastcorner::SuppressStepsFn> checked;  // several kernels share one
   for (std::size_t i = 0; i < fastcorner::detail::registry_size(); ++i) {
     const fastcorner::detail::KernelEntry& k = fastcorner::detail::registry_entry(i);
-    if (k.suppress == nullptr || !fastcorner::detail::usable(k)) continue;
-    if (std::find(checked.begin(), checked.end(), k.suppress) != checked.end()) continue;
+    if (k.suppress.suppress == nullptr || !fastcorner::detail::usable(k)) continue;
+    if (std::find(checked.begin(), checked.end(), k.suppress.suppress) != checked.end()) continue;
     check(k.suppress, k.name);
-    checked.push_back(k.suppress);
+    checked.push_back(k.suppress.suppress);
   }
   if (checked.empty()) GTEST_SKIP() << "no usable kernel with its own NMS in this build and CPU";
+}
+
+// The kernels that mark the steps of their strength rows themselves (KernelEntry::marks_steps)
+// mark exactly those that hold a strength: random images of every content model, every
+// pattern, widths from narrower than a block to three words of marks, odd strides and base
+// offsets. The words past the band start set and must stay so: a kernel writes its own rows'
+// marks only.
+TEST(SuppressStrict, TheKernelsOwnMarksAreExact) {
+  int kernels = 0;
+  for (std::size_t i = 0; i < fastcorner::detail::registry_size(); ++i) {
+    const fastcorner::detail::KernelEntry& k = fastcorner::detail::registry_entry(i);
+    if (!k.marks_steps || !fastcorner::detail::usable(k)) continue;
+    ++kernels;
+    std::mt19937 rng(777);
+    for (int round = 0; round < 300; ++round) {
+      const int pattern = round % 6;
+      const int w = round % 10 == 0 ? 8000 + static_cast<int>(rng() % 1000)
+                                    : 1 + static_cast<int>(rng() % 700);
+      const int h = 3 + static_cast<int>(rng() % 14);
+      fctest::OwnedImage img = fctest::make_image(w, h, w + static_cast<int>(rng() % 3), rng() % 64);
+      fctest::fill(img, static_cast<fctest::Content>(rng() % static_cast<int>(fctest::Content::count)), rng);
+      fastcorner::detail::BandJob job;
+      fastcorner::detail::set_job_geometry(static_cast<fastcorner::Pattern>(pattern), img.stride, job);
+      if (h < 2 * job.radius + 1 || w < 2 * job.radius + 1) continue;
+      job.image = img.data();
+      job.stride = img.stride;
+      job.width = w;
+      job.height = h;
+      job.t_strict = static_cast<int>(rng() % 60);
+      job.y_begin = job.radius;
+      job.y_end = h - job.radius;
+      const int rows = job.y_end - job.y_begin;
+      const std::ptrdiff_t map_stride = (w + 63) & ~63, words = map_stride / 64 / 64 + 1;
+      std::vector<std::uint8_t> map(rows * map_stride, 0);
+      std::vector<std::uint64_t> marks((rows + 2) * words, ~std::uint64_t{0});
+      std::fill(marks.begin(), marks.begin() + rows * words, 0);  // the band's, cleared
+      job.strength = map.data();
+      job.strength_stride = map_stride;
+      job.nonzero_steps = marks.data();
+      job.steps_stride = words;
+      k.classify(job);
+      for (int y = 0; y < rows; ++y) {
+        const std::vector<std::uint64_t> want =
+            marks_of(map.data() + y * map_stride, static_cast<int>(map_stride));
+        const std::vector<std::uint64_t> got(marks.begin() + y * words, marks.begin() + (y + 1) * words);
+        ASSERT_EQ(got, want) << k.name << " round " << round << ", " << w << "x" << h
+                             << ", pattern " << pattern << ", row " << y;
+      }
+      for (std::size_t j = rows * words; j < marks.size(); ++j)
+        ASSERT_EQ(marks[j], ~std::uint64_t{0}) << k.name << " wrote marks past its band, round " << round;
+    }
+  }
+  if (kernels == 0) GTEST_SKIP() << "no usable kernel that marks in this build and CPU";
 }
 
 }  // namespace

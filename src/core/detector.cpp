@@ -78,7 +78,8 @@ const KernelEntry* validate_call(const ImageView& image, const Options& options,
   return resolve_kernel(options.kernel, check);
 }
 
-bool Workspace::reserve(std::size_t strength_cells, std::size_t sad_cells) noexcept {
+bool Workspace::reserve(std::size_t strength_cells, std::size_t sad_cells,
+                        std::size_t mark_words) noexcept {
   if (strength_cells > strength_capacity) {
     strength.reset(new (std::nothrow) std::uint8_t[strength_cells]);
     strength_capacity = strength ? strength_cells : 0;
@@ -88,6 +89,11 @@ bool Workspace::reserve(std::size_t strength_cells, std::size_t sad_cells) noexc
     sad.reset(new (std::nothrow) std::uint16_t[sad_cells]);
     sad_capacity = sad ? sad_cells : 0;
     if (!sad) return false;
+  }
+  if (mark_words > marks_capacity) {
+    marks.reset(new (std::nothrow) std::uint64_t[mark_words]);
+    marks_capacity = marks ? mark_words : 0;
+    if (!marks) return false;
   }
   return true;
 }
@@ -123,13 +129,23 @@ Status run_rows(Workspace& ws, const KernelEntry& kernel, const ImageView& image
   // up to 32 past the last word of the row below.
   constexpr std::ptrdiff_t kPad = 64;
   const std::size_t cells = static_cast<std::size_t>(kMapRows) * static_cast<std::size_t>(map_stride);
-  if (!ws.reserve(cells + 2 * kPad, sad ? cells : 0)) return Status::out_of_memory;
+  // The default rule runs only where the marks say a row's 64-pixel steps hold a strength
+  // (dispatch/kernels.hpp): the hand-written x86 kernels mark them as they store, for the
+  // others the rule's `mark` scans the strip. A row's marks have a word more than its steps
+  // need, which the kernels may OR 0 into.
+  const bool default_rule = options.nms == Nms::strict && options.score == Score::threshold;
+  const int steps = static_cast<int>(map_stride / 64);
+  const std::ptrdiff_t mark_stride = steps / 64 + 1;
+  const std::size_t mark_words = default_rule ? static_cast<std::size_t>(kMapRows * mark_stride) : 0;
+  if (!ws.reserve(cells + 2 * kPad, sad ? cells : 0, mark_words)) return Status::out_of_memory;
   std::memset(ws.strength.get(), 0, cells + 2 * kPad);
   std::uint8_t* const map = ws.strength.get() + kPad;
   if (sad) std::memset(ws.sad.get(), 0, cells * sizeof(std::uint16_t));
+  if (default_rule) std::memset(ws.marks.get(), 0, mark_words * sizeof(std::uint64_t));
   int strip = cls_begin;  // first row of the strip in the buffer
   auto map_row = [&](int y) { return map + (y - strip + 2) * map_stride; };
   auto sad_row = [&](int y) { return ws.sad.get() + (y - strip + 2) * map_stride; };
+  auto marks_row = [&](int y) { return ws.marks.get() + (y - strip + 2) * mark_stride; };
 
   const int offset = inclusive ? 0 : 1;
   // NMS and output of one row (suppress.cpp), in spans so the survivors fit on the stack.
@@ -137,21 +153,27 @@ Status run_rows(Workspace& ws, const KernelEntry& kernel, const ImageView& image
   // The default rule's implementation, looked up once (the kernel's own, or the CPU's): at
   // 1920x1080 most rows hold only a few corners, and the per-span dispatch cost about 1% of
   // the frame.
-  const SuppressStrictFn default_rule =
-      rule.score == Score::threshold && rule.nms == Nms::strict
-          ? (kernel.suppress != nullptr ? kernel.suppress : default_rule_suppressor())
-          : nullptr;
+  const StrictNms nms = kernel.suppress.suppress != nullptr ? kernel.suppress : default_strict_nms();
+  const bool kernel_marks = default_rule && kernel.marks_steps;
+  static_assert(kSuppressSpan >= 2048, "a word of marks (4096 pixels) keeps up to 2048");
   const int scan_end = ((w - r) + 7) & ~7;  // whole words; the map is zero past w - r
   auto emit_row = [&](int y) {
+    std::int32_t xs[kSuppressSpan], scores[kSuppressSpan];
+    if (default_rule) {
+      const std::uint64_t* marks = marks_row(y);
+      for (std::ptrdiff_t i = 0; i < mark_stride; ++i) {
+        if (marks[i] == 0) continue;
+        const int n = nms.suppress(map_row(y - 1), map_row(y), map_row(y + 1), offset,
+                                   static_cast<int>(4096 * i), marks[i], xs, scores);
+        sink.push(xs, y, scores, n);
+      }
+      return;
+    }
     SuppressRows rows{{map_row(y - 1), map_row(y), map_row(y + 1)}, {nullptr, nullptr, nullptr}};
     if (sad) rows.sad[0] = sad_row(y - 1), rows.sad[1] = sad_row(y), rows.sad[2] = sad_row(y + 1);
-    std::int32_t xs[kSuppressSpan], scores[kSuppressSpan];
     for (int x = 0; x < scan_end; x += kSuppressSpan) {
       const int end = std::min(x + static_cast<int>(kSuppressSpan), scan_end);
-      const int n = default_rule != nullptr
-                        ? default_rule(rows.strength[0], rows.strength[1], rows.strength[2],
-                                       offset, x, end, xs, scores)
-                        : suppress_span(rows, rule, x, end, xs, scores);
+      const int n = suppress_span(rows, rule, x, end, xs, scores);
       sink.push(xs, y, scores, n);
     }
   };
@@ -162,17 +184,25 @@ Status run_rows(Workspace& ws, const KernelEntry& kernel, const ImageView& image
     if (s != cls_begin) {  // carry rows s - 2 and s - 1 to the top of the buffer
       std::memcpy(map, map_row(s - 2), 2 * map_stride);
       if (sad) std::memcpy(ws.sad.get(), sad_row(s - 2), 2 * map_stride * sizeof(std::uint16_t));
+      if (default_rule)
+        std::memcpy(ws.marks.get(), marks_row(s - 2), 2 * mark_stride * sizeof(std::uint64_t));
     }
     strip = s;
     if (e == cls_end) {
       std::memset(map_row(e), 0, map_stride);
       if (sad) std::memset(sad_row(e), 0, map_stride * sizeof(std::uint16_t));
     }
+    if (default_rule)  // the strip's marks, and the row below's (zero for the last strip)
+      std::memset(marks_row(s), 0, (e - s + 1) * mark_stride * sizeof(std::uint64_t));
     job.y_begin = s;
     job.y_end = e;
     job.strength = map_row(s);
     job.strength_stride = map_stride;
+    job.nonzero_steps = kernel_marks ? marks_row(s) : nullptr;
+    job.steps_stride = mark_stride;
     kernel.classify(job);
+    if (default_rule && !kernel_marks)
+      for (int y = s; y < e; ++y) nms.mark(map_row(y), steps, marks_row(y));
     if (sad)
       for (int y = s; y < e; ++y) sad_scores_row(job, y, map_row(y), offset == 0 ? 1 : 0, sad_row(y));
     const int ready = e == cls_end ? out_end : std::min(out_end, e - halo);

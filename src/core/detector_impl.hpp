@@ -17,7 +17,9 @@ struct Workspace {
   std::size_t strength_capacity = 0;
   std::unique_ptr<std::uint16_t[]> sad;  // SAD scores of corners, when asked for
   std::size_t sad_capacity = 0;
-  bool reserve(std::size_t strength_cells, std::size_t sad_cells) noexcept;
+  std::unique_ptr<std::uint64_t[]> marks;  // the NMS's marks: the map's non-zero 64-pixel steps
+  std::size_t marks_capacity = 0;
+  bool reserve(std::size_t strength_cells, std::size_t sad_cells, std::size_t mark_words) noexcept;
 };
 
 struct ParallelState;  // parallel_detect.hpp

@@ -44,6 +44,14 @@ struct BandJob {
   // The kernel writes x in [radius, width - radius) of each row and nothing else.
   std::uint8_t* strength;
   std::ptrdiff_t strength_stride;
+  // Where the NMS is to look, from a kernel that marks (KernelEntry::marks_steps; nullptr:
+  // not asked, and the others ignore it): bit b of word i of row y,
+  // nonzero_steps[(y - y_begin) * steps_stride + i], stands for the strengths
+  // [64 (64 i + b), 64 (64 i + b) + 64) of the row. The kernel sets exactly the bits whose
+  // 64 strengths hold a non-zero one, ORing into words the caller has cleared (one word past
+  // a row's last step may be ORed with 0).
+  std::uint64_t* nonzero_steps;
+  std::ptrdiff_t steps_stride;
 };
 
 using ClassifyBandFn = void (*)(const BandJob& job);

@@ -79,14 +79,16 @@ void run_bands(void* context, int participant) {
 // after a frame every workspace is grown to the largest one, so that the next frame of the
 // same size finds every workspace big enough for any band and allocates nothing.
 void equalize_workspaces(ParallelState& state, Workspace& caller, int participants) {
-  std::size_t strength = caller.strength_capacity, sad = caller.sad_capacity;
+  std::size_t strength = caller.strength_capacity, sad = caller.sad_capacity,
+              marks = caller.marks_capacity;
   for (int p = 0; p + 1 < participants; ++p) {
     strength = std::max(strength, state.helper_workspaces[p].strength_capacity);
     sad = std::max(sad, state.helper_workspaces[p].sad_capacity);
+    marks = std::max(marks, state.helper_workspaces[p].marks_capacity);
   }
   // A failed reservation is only a missed optimisation: the band driver reports it.
-  caller.reserve(strength, sad);
-  for (int p = 0; p + 1 < participants; ++p) state.helper_workspaces[p].reserve(strength, sad);
+  caller.reserve(strength, sad, marks);
+  for (int p = 0; p + 1 < participants; ++p) state.helper_workspaces[p].reserve(strength, sad, marks);
 }
 
 }  // namespace

@@ -34,6 +34,8 @@ void set_job_geometry(Pattern p, std::ptrdiff_t stride, BandJob& job) noexcept {
     job.ring_dy[k] = s.dy[i];
     job.ring_offset[k] = s.dy[i] * stride + s.dx[i];
   }
+  job.nonzero_steps = nullptr;  // no marks unless the caller asks for them
+  job.steps_stride = 0;
 }
 
 }  // namespace detail

@@ -95,41 +95,40 @@ inline bool stretch_is_zero(const std::uint8_t* p) {
 
 }  // namespace
 
-// The default rule, threshold score with strict NMS: whole zero stretches of 64 bytes cost
-// one test (most of the map is zero), the others go 16 pixels at a time without a branch
-// per pixel.
-int suppress_strict_threshold_baseline(const std::uint8_t* up, const std::uint8_t* cur,
-                                       const std::uint8_t* down, int offset, int x_begin,
-                                       int x_end, std::int32_t* xs, std::int32_t* scores) noexcept {
+// The default rule, threshold score with strict NMS, over the listed 64-pixel steps, 16
+// pixels at a time without a branch per pixel.
+int suppress_strict_steps_baseline(const std::uint8_t* up, const std::uint8_t* cur,
+                                   const std::uint8_t* down, int offset, int x0,
+                                   std::uint64_t steps, std::int32_t* xs,
+                                   std::int32_t* scores) noexcept {
 #if defined(__SSE2__)
   const __m128i offset_v = _mm_set1_epi8(static_cast<char>(offset));
 #else
   const int offset_v = offset;
 #endif
-  int n = 0, x = x_begin;
-  for (; x + 64 <= x_end; x += 64) {
-    if (stretch_is_zero(cur + x)) continue;
+  int n = 0;
+  for (; steps != 0; steps &= steps - 1) {
+    const int x = x0 + 64 * __builtin_ctzll(steps);
     for (int h = 0; h < 64; h += 16)
       n = append_kept(strict_threshold_keep_16(up, cur, down, x + h, offset_v), cur, x + h,
                       offset, xs, scores, n);
   }
-  for (; x < x_end; x += 16) {  // x_end - x is a multiple of 8; the map is zero past x_end
-    const unsigned keep = strict_threshold_keep_16(up, cur, down, x, offset_v);
-    n = append_kept(x + 16 <= x_end ? keep : keep & 0xffu, cur, x, offset, xs, scores, n);
-  }
   return n;
 }
 
-SuppressStrictFn default_rule_suppressor() noexcept {
-  const SuppressStrictFn isa = strict_suppressor();  // chosen once, by the dispatcher
-  return isa != nullptr ? isa : &suppress_strict_threshold_baseline;
+void mark_nonzero_steps_baseline(const std::uint8_t* row, int count, std::uint64_t* words) noexcept {
+  for (int b = 0; b < count; ++b)
+    words[b / 64] |= std::uint64_t{!stretch_is_zero(row + 64 * b)} << (b % 64);
+}
+
+StrictNms default_strict_nms() noexcept {
+  const StrictNms isa = strict_nms();  // chosen once, by the dispatcher
+  if (isa.suppress != nullptr) return isa;
+  return StrictNms{&suppress_strict_steps_baseline, &mark_nonzero_steps_baseline};
 }
 
 int suppress_span(const SuppressRows& rows, const SuppressRule& rule, int x_begin, int x_end,
                   std::int32_t* xs, std::int32_t* scores) noexcept {
-  if (rule.score == Score::threshold && rule.nms == Nms::strict)
-    return default_rule_suppressor()(rows.strength[0], rows.strength[1], rows.strength[2],
-                                     rule.offset, x_begin, x_end, xs, scores);
   const std::uint8_t* up = rows.strength[0];
   const std::uint8_t* cur = rows.strength[1];
   const std::uint8_t* down = rows.strength[2];

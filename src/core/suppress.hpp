@@ -37,16 +37,20 @@ enum { kSuppressSpan = 2048 };
 int suppress_span(const SuppressRows& rows, const SuppressRule& rule, int x_begin, int x_end,
                   std::int32_t* xs, std::int32_t* scores) noexcept;
 
-// The implementation suppress_span uses for the default rule (threshold score, strict NMS)
-// on this CPU, for a caller that looks it up once per frame rather than once per span.
-SuppressStrictFn default_rule_suppressor() noexcept;
+// The default rule (threshold score, strict NMS) and the marks this CPU runs (the
+// dispatcher's choice, else the baseline below), for a caller that looks them up once per
+// frame. The detector runs the rule over the marked steps (dispatch/kernels.hpp) and
+// suppress_span for every other rule.
+StrictNms default_strict_nms() noexcept;
 
-// The default rule (threshold score, strict NMS) in baseline code, 16 pixels per step with
-// SSE2 (portable C++ elsewhere): what suppress_span uses when no ISA version is chosen
-// (dispatch/kernels.hpp). Same contract as suppress_span; offset is rule.offset.
-int suppress_strict_threshold_baseline(const std::uint8_t* up, const std::uint8_t* cur,
-                                       const std::uint8_t* down, int offset, int x_begin,
-                                       int x_end, std::int32_t* xs, std::int32_t* scores) noexcept;
+// The default rule and the marks in baseline code, 16 pixels per step with SSE2 (portable
+// C++ elsewhere): the 128-bit kernels' own, and what runs where no ISA version is chosen.
+// Same contracts as SuppressStepsFn and MarkStepsFn.
+int suppress_strict_steps_baseline(const std::uint8_t* up, const std::uint8_t* cur,
+                                   const std::uint8_t* down, int offset, int x0,
+                                   std::uint64_t steps, std::int32_t* xs,
+                                   std::int32_t* scores) noexcept;
+void mark_nonzero_steps_baseline(const std::uint8_t* row, int count, std::uint64_t* words) noexcept;
 
 }  // namespace detail
 }  // namespace fastcorner

@@ -40,6 +40,9 @@ struct O {
   template <class At>
   static void store_pieces(At at, V v) { store(at(0), v); }
   static unsigned piece_bits(V v) { return any(v) ? 1u : 0u; }
+  static std::uint64_t nonzero_lanes(V v) {  // bit i: lane i is non-zero
+    return ~static_cast<unsigned>(_mm_movemask_epi8(zero_lanes(v))) & 0xffffu;
+  }
 };
 
 #include "../x86/segment_test_blocks.inl"

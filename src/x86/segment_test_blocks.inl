@@ -87,6 +87,40 @@ struct Pieces {
   int x[P];
 };
 
+// The NMS's marks (BandJob::nonzero_steps): the 64-pixel steps of a row that the non-zero
+// strengths `lanes` (bit i for x + i, at most 64 lanes) fall in, at most two. The bits are
+// gathered in a register while the blocks stay in one word of marks and ORed into it when
+// they leave it or at flush(): a read-modify-write per block would chain the blocks through
+// memory, which cost avx512-vbmi2's expansion loop more than the NMS gained.
+struct MarkWriter {
+  std::uint64_t* word = nullptr;
+  std::uint64_t bits = 0;
+  __attribute__((always_inline)) void add(std::uint64_t* marks, int x, std::uint64_t lanes) {
+    const int step = x >> 6, b = step & 63;
+    std::uint64_t* at = marks + (step >> 6);
+    if (at != word) {
+      flush();
+      word = at;
+    }
+    const bool first = (lanes << (x & 63)) != 0;
+    const bool spill = (lanes >> 1 >> (63 - (x & 63))) != 0;  // lanes in the next step
+    bits |= std::uint64_t{first} << b | std::uint64_t{spill && b != 63} << ((b + 1) & 63);
+    if (spill && b == 63) at[1] |= 1;  // the next step starts the next word
+  }
+  __attribute__((always_inline)) void flush() {
+    if (word != nullptr) *word |= bits;
+    bits = 0;
+  }
+};
+// The same for the pieces of a step (piece j: lanes S j .. S j + S - 1 of the vector).
+template <int P>
+__attribute__((always_inline)) inline void mark_pieces(MarkWriter& marker, std::uint64_t* marks,
+                                                       const Pieces<P>& s, std::uint64_t lanes) {
+  constexpr int S = O::kLanes / P;
+  constexpr std::uint64_t kPiece = S == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << S) - 1;
+  for (int j = 0; j < P; ++j) marker.add(marks, s.x[j], (lanes >> (S * j)) & kPiece);
+}
+
 // Loads ring pixel k (a compile-time index) of the centres of a block or of pieces.
 template <int N, int k>
 __attribute__((always_inline)) inline typename O::V load_ring(const RowWindow<N>& w, int x) {
@@ -344,7 +378,7 @@ constexpr bool kZeroInStage1 = O::kLanes >= 32;
 template <int N, int n>
 __attribute__((always_inline)) inline void run_stage_lists(const RowWindow<N>& w, int x_begin,
                                                            int last, typename O::V tv,
-                                                           std::uint8_t* out) {
+                                                           std::uint8_t* out, std::uint64_t* marks) {
   using V = typename O::V;
   constexpr int W = O::kLanes, P = O::kPieces, S = W / P;
   constexpr int kCap = (kChunkBlocks + 2) * P + P;
@@ -394,14 +428,17 @@ __attribute__((always_inline)) inline void run_stage_lists(const RowWindow<N>& w
       O::store_pieces([&](int j) __attribute__((always_inline)) { return not_dark + S * entry[j]; },
                       O::zero_lanes(d));
     }
+    MarkWriter marker;
     for (int i = 0; i < strong; i += P) {
       const Pieces<P> s = step(strong_at, i, strong);
       const V polarity = O::load_pieces([&](int j) __attribute__((always_inline)) {
         return not_dark + S * (i + j < strong ? i + j : strong - 1);
       });
-      O::store_pieces([&](int j) __attribute__((always_inline)) { return out + s.x[j]; },
-                      lane_polarity_strength<N, n>(w, s, tv, polarity));
+      const V strength = lane_polarity_strength<N, n>(w, s, tv, polarity);
+      O::store_pieces([&](int j) __attribute__((always_inline)) { return out + s.x[j]; }, strength);
+      if (marks != nullptr) mark_pieces(marker, marks, s, O::nonzero_lanes(strength));
     }
+    marker.flush();
     if (final_chunk) break;
   }
 }
@@ -410,14 +447,14 @@ __attribute__((always_inline)) inline void run_stage_lists(const RowWindow<N>& w
 template <int N, int n>
 __attribute__((always_inline)) inline void classify_row(const RowWindow<N>& w, int x_begin,
                                                         int x_end, typename O::V tv,
-                                                        std::uint8_t* out) {
+                                                        std::uint8_t* out, std::uint64_t* marks) {
   constexpr int W = O::kLanes;
   const int last = x_end - W;  // x_end - x_begin >= W
   if constexpr (!kZeroInStage1) {
     for (int x = x_begin; x < last; x += W) O::store(out + x, O::zero());
     O::store(out + last, O::zero());
   }
-  run_stage_lists<N, n>(w, x_begin, last, tv, out);
+  run_stage_lists<N, n>(w, x_begin, last, tv, out, marks);
 }
 
 #if defined(FASTCORNER_X86_COMPACT_LANES)
@@ -466,6 +503,8 @@ struct CompactChunk {
   std::ptrdiff_t at[kCompactBlocks];  // a block's centres: base.row[kRadius] + at
   std::uint8_t* out[kCompactBlocks];  // its strengths
   std::uint64_t lanes[kCompactBlocks];  // its candidate lanes, among those it owns
+  std::uint64_t* marks[kCompactBlocks];  // its row's marks for the NMS, or nullptr
+  int x[kCompactBlocks];                 // its place in that row
 };
 
 // Vector k of the block at offset `at` from the window: ring pixel k for k < N, the centre
@@ -545,10 +584,14 @@ __attribute__((noinline)) void test_chunk(CompactChunk<N>& c, typename O::V tv) 
   }
   if (fill != 0) O::store(strength + full, line_strength(line));  // stale lanes past the last
   int from = 0;
+  MarkWriter marker;
   for (int i = 0; i < c.blocks; ++i) {
-    O::store_lanes(c.out[i], c.lanes[i], O::expand(c.lanes[i], O::load(strength + from)));
+    const V block = O::expand(c.lanes[i], O::load(strength + from));
+    O::store_lanes(c.out[i], c.lanes[i], block);
+    if (c.marks[i] != nullptr) marker.add(c.marks[i], c.x[i], O::nonzero_lanes(block));
     from += O::count(c.lanes[i]);
   }
+  marker.flush();
   c.blocks = 0;
 }
 
@@ -575,7 +618,8 @@ struct RowParts {
 template <int N, int n>
 __attribute__((always_inline)) inline void list_part(CompactChunk<N>& c, const RowWindow<N>& w,
                                                      const RowParts<N>& parts, int k, int x_begin,
-                                                     typename O::V tv, std::uint8_t* out) {
+                                                     typename O::V tv, std::uint8_t* out,
+                                                     std::uint64_t* marks) {
   using V = typename O::V;
   constexpr int W = O::kLanes;
   const int part = parts.begin(k), part_end = parts.end(k), last = parts.last, grid = parts.grid;
@@ -588,6 +632,8 @@ __attribute__((always_inline)) inline void list_part(CompactChunk<N>& c, const R
     c.at[blocks] = row + x;
     c.out[blocks] = out + x;
     c.lanes[blocks] = lanes & region;
+    c.marks[blocks] = marks;
+    c.x[blocks] = x;
     blocks += (lanes & region) != 0;
   };
   if (k == 0 && grid != x_begin)  // a first block at x_begin, before the grid
@@ -629,6 +675,22 @@ std::uint8_t classify_pixel(const RowWindow<N>& w, int x, int t) {
   }
   return static_cast<std::uint8_t>(best > t ? best : 0);
 }
+// A row narrower than a block, pixel by pixel, with its marks.
+template <int N, int n>
+void classify_pixels(const RowWindow<N>& w, int x_begin, int x_end, int t, std::uint8_t* out,
+                     std::uint64_t* marks) {
+  MarkWriter marker;
+  for (int x = x_begin; x < x_end; ++x) {
+    out[x] = classify_pixel<N, n>(w, x, t);
+    if (marks != nullptr && out[x] != 0) marker.add(marks, x, 1);
+  }
+  marker.flush();
+}
+// Row y's marks for the NMS, or nullptr when the job asks for none.
+inline std::uint64_t* row_marks(const detail::BandJob& job, int y) {
+  return job.nonzero_steps != nullptr ? job.nonzero_steps + (y - job.y_begin) * job.steps_stride
+                                      : nullptr;
+}
 
 // Rows [y_begin, y_end) of the band. Full blocks from the left; the last block of a row is
 // shifted back to end exactly at width - radius (it recomputes a few pixels, and never
@@ -650,11 +712,12 @@ void classify_rows(const detail::BandJob& job) {
     for (int dy = -R; dy <= R; ++dy) w.row[dy + R] = image + (y + dy) * stride;
     w.shifted_end = job.width - 2 * W;
     std::uint8_t* out = strength + (y - y_begin) * out_stride;
+    std::uint64_t* marks = row_marks(job, y);
     if (x_end - x_begin < W) {
-      for (int x = x_begin; x < x_end; ++x) out[x] = classify_pixel<N, n>(w, x, t);
+      classify_pixels<N, n>(w, x_begin, x_end, t, out, marks);
       continue;
     }
-    classify_row<N, n>(w, x_begin, x_end, tv, out);
+    classify_row<N, n>(w, x_begin, x_end, tv, out, marks);
   }
 }
 #endif
@@ -678,13 +741,15 @@ void classify_rows(const detail::BandJob& job) {
     const bool more = y < job.y_end;
     RowWindow<N> w{};
     std::uint8_t* out = nullptr;
+    std::uint64_t* marks = nullptr;
     RowParts<N> parts{};
     if (more) {
       for (int dy = -R; dy <= R; ++dy) w.row[dy + R] = job.image + (y + dy) * job.stride;
       w.shifted_end = job.width - 2 * W;
       out = job.strength + (y - job.y_begin) * job.strength_stride;
+      marks = row_marks(job, y);
       if (narrow) {
-        for (int x = x_begin; x < x_end; ++x) out[x] = classify_pixel<N, n>(w, x, t);
+        classify_pixels<N, n>(w, x_begin, x_end, t, out, marks);
         ++y;
         continue;
       }
@@ -694,7 +759,7 @@ void classify_rows(const detail::BandJob& job) {
       test_chunk<N, n>(chunk, tv);
       if (!more) break;
     }
-    list_part<N, n>(chunk, w, parts, k, x_begin, tv, out);
+    list_part<N, n>(chunk, w, parts, k, x_begin, tv, out, marks);
     if (parts.final(k)) {
       ++y;
       k = 0;
