@@ -46,8 +46,9 @@ constexpr StrictNms kSuppress512{&avx512::suppress_strict_steps, &avx512::mark_n
 constexpr StrictNms kSuppress512{nullptr, nullptr};
 #endif
 constexpr StrictNms kSuppress128{&suppress_strict_steps_baseline, &mark_nonzero_steps_baseline};
-// The hand-written x86 kernels mark the steps of the map that hold a strength as they store
-// them (BandJob::nonzero_steps), which spares the NMS a scan of the whole map.
+// The SIMD kernels mark the steps of the map that hold a strength as they store them
+// (BandJob::nonzero_steps), which spares the NMS a scan of the whole map; scalar, tree and
+// reference leave it to the scan.
 constexpr bool kMarksSteps = true;
 #ifdef FASTCORNER_WITH_AVX2
 constexpr ClassifyBandFn kAvx2 = &avx2::classify_band;
@@ -161,24 +162,26 @@ const KernelEntry kRegistry[] = {
     {"avx2", "x86 AVX2, 32 pixels per step", kAvx2, has_avx2, true, {}, kMarksSteps},
     {"avx512", "x86 AVX-512BW, 64 pixels per step", kAvx512, has_avx512bw, true, kSuppress512,
      kMarksSteps},
-    {"xsimd-avx2", "xsimd on x86 AVX2, 32 pixels per step (portable)", kXsimdAvx2, has_avx2, true},
+    {"xsimd-avx2", "xsimd on x86 AVX2, 32 pixels per step (portable)", kXsimdAvx2, has_avx2, true,
+     {}, kMarksSteps},
     {"hwy-avx2", "Google Highway, AVX2 target, 32 pixels per step (portable)", kHwyAvx2,
-     has_avx2, true},
+     has_avx2, true, {}, kMarksSteps},
     {"xsimd-avx512", "xsimd on x86 AVX-512BW, 64 pixels per step (portable)", kXsimdAvx512,
-     has_xsimd_avx512, true, kSuppress512},
+     has_xsimd_avx512, true, kSuppress512, kMarksSteps},
     {"hwy-avx3", "Google Highway, AVX3 target (AVX-512), 64 pixels per step (portable)",
-     kHwyAvx3, has_hwy_avx3, true, kSuppress512},
+     kHwyAvx3, has_hwy_avx3, true, kSuppress512, kMarksSteps},
     {"sse2", "x86 SSE2, 16 pixels per step", kSse2, has_sse2, true, kSuppress128, kMarksSteps},
     {"xsimd-sse2", "xsimd on x86 SSE2, 16 pixels per step (portable)", kXsimdSse2, has_sse2, true,
-     kSuppress128},
+     kSuppress128, kMarksSteps},
     {"hwy-sse4", "Google Highway, SSE4 target, 16 pixels per step (portable)", kHwySse4,
-     has_sse42, true, kSuppress128},
-    {"neon", "ARM NEON, 16 pixels per step", kNeon, has_neon, true},
-    {"xsimd-neon", "xsimd on ARM NEON, 16 pixels per step (portable)", kXsimdNeon, has_neon, true},
+     has_sse42, true, kSuppress128, kMarksSteps},
+    {"neon", "ARM NEON, 16 pixels per step", kNeon, has_neon, true, {}, kMarksSteps},
+    {"xsimd-neon", "xsimd on ARM NEON, 16 pixels per step (portable)", kXsimdNeon, has_neon, true,
+     {}, kMarksSteps},
     {"hwy-neon", "Google Highway, NEON target, 16 pixels per step (portable)", kHwyNeon,
-     has_neon, true},
+     has_neon, true, {}, kMarksSteps},
     {"hwy", "Google Highway, the best of its targets above that this CPU runs (portable)",
-     kHwyBest, has_hwy_target, false},
+     kHwyBest, has_hwy_target, false, {}, kMarksSteps},
     {"scalar", "portable C++, cardinal pre-test and early rejection", &scalar::classify_band,
      always, true},
     {"tree", "portable C++, ID3 decision tree learned from photographs (tools/train_tree)",

@@ -9,7 +9,9 @@
 //                                                        polarity? not_dark gets the block's
 //                                                        lanes, 0xff where not a dark one
 //   lane_polarity_block<N, n>(w, x, t, not_dark, out + x) stage 3: stores the exact strength,
-//                                                        each lane in its polarity
+//                                                        each lane in its polarity, and
+//                                                        returns the lanes it stored non-zero
+//                                                        (bit i for lane i)
 // so every copy is compiled with that kernel's flags and has internal linkage (docs/STYLE.md,
 // pitfall 1). No include guard: Highway compiles its file once per target.
 //
@@ -27,14 +29,18 @@
 // Stage 2's two conditions exclude each other (no lane is a candidate of both polarities),
 // so stage 3 runs once per block that has a candidate of either, each lane in its own
 // polarity (the x86 kernels' lane_polarity_strength, src/x86/segment_test_blocks.inl, says
-// how), instead of once per polarity and block.
+// how), instead of once per polarity and block. Where the job asks for marks (`marks` not
+// nullptr), stage 3 marks the steps its non-zero strengths fall in (mark_steps.inl).
+#include "mark_steps.inl"
+
 enum { kChunkBlocks = 128 };
 
 template <int N, int n, int kMaxLanes, class Window, class Threshold>
 inline __attribute__((always_inline)) void run_block_lists(const Window& w, int x_begin,
                                                            int last, int lanes,
                                                            const Threshold& t,
-                                                           std::uint8_t* out) {
+                                                           std::uint8_t* out,
+                                                           std::uint64_t* marks) {
   int candidate_at[kChunkBlocks + 1], strong_at[kChunkBlocks + 1];
   alignas(64) std::uint8_t not_dark[(kChunkBlocks + 1) * kMaxLanes];
   for (int chunk = x_begin;; chunk += kChunkBlocks * lanes) {
@@ -59,8 +65,13 @@ inline __attribute__((always_inline)) void run_block_lists(const Window& w, int 
       strong_at[strong] = at;
       strong += either;
     }
-    for (int i = 0; i < strong; ++i)
-      lane_polarity_block<N, n>(w, strong_at[i], t, not_dark + i * lanes, out + strong_at[i]);
+    MarkWriter marker;
+    for (int i = 0; i < strong; ++i) {
+      const std::uint64_t nonzero =
+          lane_polarity_block<N, n>(w, strong_at[i], t, not_dark + i * lanes, out + strong_at[i]);
+      if (marks != nullptr) marker.add(marks, strong_at[i], nonzero);
+    }
+    marker.flush();
     if (final_chunk) break;
   }
 }

@@ -4,7 +4,8 @@
 // The driver walks a band in strips of rows: the kernel classifies a strip into the
 // strength map, then every row whose lower neighbour is classified is suppressed and
 // emitted while the strip is still in cache. The map keeps one zero row above and below
-// so that the untested border rows need no special case.
+// so that the untested border rows need no special case; for the default NMS rule, marks
+// beside it say which 64-pixel steps of a row hold a strength at all.
 #include <algorithm>
 #include <cstring>
 #include <memory>

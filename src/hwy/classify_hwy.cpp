@@ -142,9 +142,10 @@ HWY_INLINE bool opposite_pairs_test(const RowWindow<N>& w, int x, V t, std::uint
 // lanes that are not dark candidates are inverted (x -> 255 - x mirrors the strict test and
 // the score exactly in saturating arithmetic), so the dark computation gives their bright
 // strength. m = max(0, M - t) is non-zero exactly for corners, whose strength is m + t.
+// Returns the lanes it stored non-zero, bit i for lane i (the NMS's marks, block_lists.inl).
 template <int N, int n>
-HWY_INLINE void lane_polarity_block(const RowWindow<N>& w, int x, V t, const std::uint8_t* not_dark,
-                                    std::uint8_t* out) {
+HWY_INLINE std::uint64_t lane_polarity_block(const RowWindow<N>& w, int x, V t,
+                                             const std::uint8_t* not_dark, std::uint8_t* out) {
   const D du8;
   const V flip = hn::LoadU(du8, not_dark);
   const V p = hn::Xor(hn::LoadU(du8, w.row[Circle<N>::kRadius] + x), flip);
@@ -152,7 +153,13 @@ HWY_INLINE void lane_polarity_block(const RowWindow<N>& w, int x, V t, const std
   load_ring<N>(w, x, ring);
   for (int k = 0; k < N; ++k) ring[k] = hn::Xor(ring[k], flip);
   const V m = hn::SaturatedSub(hn::SaturatedSub(p, t), best_dark_arc<N, n>(ring));
-  hn::StoreU(hn::IfThenZeroElse(hn::Eq(m, hn::Zero(du8)), hn::SaturatedAdd(m, t)), du8, out);
+  const auto zero_lanes = hn::Eq(m, hn::Zero(du8));
+  hn::StoreU(hn::IfThenZeroElse(zero_lanes, hn::SaturatedAdd(m, t)), du8, out);
+  std::uint8_t bytes[8] = {0, 0, 0, 0, 0, 0, 0, 0};  // at most 64 lanes: a bit each
+  hn::StoreMaskBits(du8, hn::Not(zero_lanes), bytes);
+  std::uint64_t bits = 0;
+  for (int i = 0; i < 8; ++i) bits |= std::uint64_t{bytes[i]} << (8 * i);
+  return bits;
 }
 
 #include "../common/block_lists.inl"
@@ -160,14 +167,14 @@ HWY_INLINE void lane_polarity_block(const RowWindow<N>& w, int x, V t, const std
 // One row: zeroed, then the three stages over lists of blocks (block_lists.inl).
 template <int N, int n>
 HWY_INLINE void classify_row(const RowWindow<N>& w, int x_begin, int x_end, V t,
-                             std::uint8_t* out) {
+                             std::uint8_t* out, std::uint64_t* marks) {
   const D du8;
   const int lanes = static_cast<int>(hn::Lanes(du8));
   const V zero = hn::Zero(du8);
   const int last = x_end - lanes;  // x_end - x_begin >= lanes
   for (int x = x_begin; x < last; x += lanes) hn::StoreU(zero, du8, out + x);
   hn::StoreU(zero, du8, out + last);
-  run_block_lists<N, n, HWY_MAX_BYTES>(w, x_begin, last, lanes, t, out);
+  run_block_lists<N, n, HWY_MAX_BYTES>(w, x_begin, last, lanes, t, out, marks);
 }
 
 // One pixel, straight from the definition: for rows narrower than a block.
@@ -206,11 +213,17 @@ void classify_rows(const detail::BandJob& job) {
     RowWindow<N> w;
     for (int dy = -R; dy <= R; ++dy) w.row[dy + R] = image + (y + dy) * stride;
     std::uint8_t* out = strength + (y - y_begin) * out_stride;
+    std::uint64_t* marks = row_marks(job, y);
     if (x_end - x_begin < lanes) {
-      for (int x = x_begin; x < x_end; ++x) out[x] = classify_pixel<N, n>(w, x, t_strict);
+      MarkWriter marker;
+      for (int x = x_begin; x < x_end; ++x) {
+        out[x] = classify_pixel<N, n>(w, x, t_strict);
+        if (marks != nullptr && out[x] != 0) marker.add(marks, x, 1);
+      }
+      marker.flush();
       continue;
     }
-    classify_row<N, n>(w, x_begin, x_end, t, out);
+    classify_row<N, n>(w, x_begin, x_end, t, out, marks);
   }
 }
 

@@ -141,16 +141,31 @@ FASTCORNER_NEON_INLINE uint8x16_t best_arc_min(const uint8x16_t* diff) {
 // Stage 3, the exact strength of the block at x, each lane in the polarity stage 2 left it,
 // kept where it is > t: the differences are p - x_k, with p and x_k inverted (255 - v) in the
 // lanes that are not dark candidates, where that is x_k - p.
+// The non-zero lanes of v, bit i for lane i (the NMS's marks): a bit per lane, then pairwise
+// adds fold the 16 bytes into two (NEON has no movemask; vpadd is in both A32 and A64).
+FASTCORNER_NEON_INLINE std::uint64_t nonzero_lanes(uint8x16_t v) {
+  const uint8x16_t weights = {1, 2, 4, 8, 16, 32, 64, 128, 1, 2, 4, 8, 16, 32, 64, 128};
+  const uint8x16_t bits = vandq_u8(vtstq_u8(v, v), weights);
+  uint8x8_t folded = vpadd_u8(vget_low_u8(bits), vget_high_u8(bits));
+  folded = vpadd_u8(folded, folded);
+  folded = vpadd_u8(folded, folded);
+  return vget_lane_u8(folded, 0) | static_cast<std::uint64_t>(vget_lane_u8(folded, 1)) << 8;
+}
+
+// Returns the lanes it stored non-zero (block_lists.inl).
 template <int N, int kArc>
-FASTCORNER_NEON_INLINE void lane_polarity_block(const RowWindow<N>& w, int x, uint8x16_t t,
-                                                const std::uint8_t* not_dark, std::uint8_t* out) {
+FASTCORNER_NEON_INLINE std::uint64_t lane_polarity_block(const RowWindow<N>& w, int x, uint8x16_t t,
+                                                         const std::uint8_t* not_dark,
+                                                         std::uint8_t* out) {
   const uint8x16_t flip = vld1q_u8(not_dark);
   const uint8x16_t p = veorq_u8(w.centre(x), flip);
   uint8x16_t diff[N];
 #pragma GCC unroll 16
   for (int k = 0; k < N; ++k) diff[k] = vqsubq_u8(p, veorq_u8(w.ring(k, x), flip));
   const uint8x16_t best = best_arc_min<N, kArc>(diff);
-  vst1q_u8(out, vandq_u8(best, vcgtq_u8(best, t)));
+  const uint8x16_t strength = vandq_u8(best, vcgtq_u8(best, t));
+  vst1q_u8(out, strength);
+  return nonzero_lanes(strength);
 }
 
 #include "../common/block_lists.inl"
@@ -158,12 +173,12 @@ FASTCORNER_NEON_INLINE void lane_polarity_block(const RowWindow<N>& w, int x, ui
 // One row: zeroed, then the three stages over lists of blocks (block_lists.inl).
 template <int N, int kArc>
 FASTCORNER_NEON_INLINE void classify_row(const RowWindow<N>& w, int x_begin, int x_end,
-                                         uint8x16_t t, std::uint8_t* out) {
+                                         uint8x16_t t, std::uint8_t* out, std::uint64_t* marks) {
   const int last = x_end - kLanes;  // x_end - x_begin >= kLanes
   const uint8x16_t zero = vdupq_n_u8(0);
   for (int x = x_begin; x < last; x += kLanes) vst1q_u8(out + x, zero);
   vst1q_u8(out + last, zero);
-  run_block_lists<N, kArc, kLanes>(w, x_begin, last, kLanes, t, out);
+  run_block_lists<N, kArc, kLanes>(w, x_begin, last, kLanes, t, out, marks);
 }
 
 // One pixel, by the definition; for rows with fewer tested pixels than one register.
@@ -193,10 +208,14 @@ void classify_narrow(const detail::BandJob& job) {
   for (int y = job.y_begin; y < job.y_end; ++y) {
     const std::uint8_t* row = job.image + y * job.stride;
     std::uint8_t* out = job.strength + (y - job.y_begin) * job.strength_stride;
+    std::uint64_t* marks = row_marks(job, y);
+    MarkWriter marker;
     for (int x = job.radius; x < job.width - job.radius; ++x) {
       const int m = pixel_strength(row + x, job.ring_offset, job.ring_size, job.arc);
       out[x] = static_cast<std::uint8_t>(m > job.t_strict ? m : 0);
+      if (marks != nullptr && out[x] != 0) marker.add(marks, x, 1);
     }
+    marker.flush();
   }
 }
 
@@ -217,7 +236,8 @@ void classify_rows(const detail::BandJob& job) {
   for (int y = y_begin; y < y_end; ++y) {
     RowWindow<N> w;
     for (int dy = -R; dy <= R; ++dy) w.row[dy + R] = image + (y + dy) * stride;
-    classify_row<N, kArc>(w, x_begin, x_end, t, strength + (y - y_begin) * out_stride);
+    classify_row<N, kArc>(w, x_begin, x_end, t, strength + (y - y_begin) * out_stride,
+                          row_marks(job, y));
   }
 }
 

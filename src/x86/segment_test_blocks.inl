@@ -87,31 +87,8 @@ struct Pieces {
   int x[P];
 };
 
-// The NMS's marks (BandJob::nonzero_steps): the 64-pixel steps of a row that the non-zero
-// strengths `lanes` (bit i for x + i, at most 64 lanes) fall in, at most two. The bits are
-// gathered in a register while the blocks stay in one word of marks and ORed into it when
-// they leave it or at flush(): a read-modify-write per block would chain the blocks through
-// memory, which cost avx512-vbmi2's expansion loop more than the NMS gained.
-struct MarkWriter {
-  std::uint64_t* word = nullptr;
-  std::uint64_t bits = 0;
-  __attribute__((always_inline)) void add(std::uint64_t* marks, int x, std::uint64_t lanes) {
-    const int step = x >> 6, b = step & 63;
-    std::uint64_t* at = marks + (step >> 6);
-    if (at != word) {
-      flush();
-      word = at;
-    }
-    const bool first = (lanes << (x & 63)) != 0;
-    const bool spill = (lanes >> 1 >> (63 - (x & 63))) != 0;  // lanes in the next step
-    bits |= std::uint64_t{first} << b | std::uint64_t{spill && b != 63} << ((b + 1) & 63);
-    if (spill && b == 63) at[1] |= 1;  // the next step starts the next word
-  }
-  __attribute__((always_inline)) void flush() {
-    if (word != nullptr) *word |= bits;
-    bits = 0;
-  }
-};
+#include "../common/mark_steps.inl"
+
 // The same for the pieces of a step (piece j: lanes S j .. S j + S - 1 of the vector).
 template <int P>
 __attribute__((always_inline)) inline void mark_pieces(MarkWriter& marker, std::uint64_t* marks,
@@ -685,11 +662,6 @@ void classify_pixels(const RowWindow<N>& w, int x_begin, int x_end, int t, std::
     if (marks != nullptr && out[x] != 0) marker.add(marks, x, 1);
   }
   marker.flush();
-}
-// Row y's marks for the NMS, or nullptr when the job asks for none.
-inline std::uint64_t* row_marks(const detail::BandJob& job, int y) {
-  return job.nonzero_steps != nullptr ? job.nonzero_steps + (y - job.y_begin) * job.steps_stride
-                                      : nullptr;
 }
 
 // Rows [y_begin, y_end) of the band. Full blocks from the left; the last block of a row is

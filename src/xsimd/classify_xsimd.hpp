@@ -68,6 +68,61 @@ struct u8_min_max<xsimd::sse2> {
 };
 #endif
 
+// The non-zero lanes of v, bit i for lane i (the NMS's marks): xsimd 8.1 has no bit mask of
+// a batch_bool, so each architecture's own instruction on the native register.
+template <class Arch>
+struct u8_nonzero_lanes;
+#if XSIMD_WITH_SSE2
+template <>
+struct u8_nonzero_lanes<xsimd::sse2> {
+  static FASTCORNER_XSIMD_INLINE std::uint64_t of(const xsimd::batch<std::uint8_t, xsimd::sse2>& v) {
+    return ~static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v, _mm_setzero_si128()))) & 0xffffu;
+  }
+};
+#endif
+#if XSIMD_WITH_AVX2
+template <>
+struct u8_nonzero_lanes<xsimd::avx2> {
+  static FASTCORNER_XSIMD_INLINE std::uint64_t of(const xsimd::batch<std::uint8_t, xsimd::avx2>& v) {
+    return ~static_cast<std::uint32_t>(_mm256_movemask_epi8(_mm256_cmpeq_epi8(v, _mm256_setzero_si256())));
+  }
+};
+#endif
+#if XSIMD_WITH_AVX512BW
+template <>
+struct u8_nonzero_lanes<xsimd::avx512bw> {
+  static FASTCORNER_XSIMD_INLINE std::uint64_t of(const xsimd::batch<std::uint8_t, xsimd::avx512bw>& v) {
+    return _mm512_test_epi8_mask(v, v);
+  }
+};
+#endif
+#if XSIMD_WITH_NEON
+// A bit per lane, then pairwise adds fold 16 bytes into two (no movemask on NEON; vpadd is
+// in both A32 and A64).
+FASTCORNER_XSIMD_INLINE std::uint64_t neon_nonzero_lanes(uint8x16_t v) {
+  const uint8x16_t weights = {1, 2, 4, 8, 16, 32, 64, 128, 1, 2, 4, 8, 16, 32, 64, 128};
+  const uint8x16_t bits = vandq_u8(vtstq_u8(v, v), weights);
+  uint8x8_t folded = vpadd_u8(vget_low_u8(bits), vget_high_u8(bits));
+  folded = vpadd_u8(folded, folded);
+  folded = vpadd_u8(folded, folded);
+  return vget_lane_u8(folded, 0) | static_cast<std::uint64_t>(vget_lane_u8(folded, 1)) << 8;
+}
+template <>
+struct u8_nonzero_lanes<xsimd::neon> {
+  static FASTCORNER_XSIMD_INLINE std::uint64_t of(const xsimd::batch<std::uint8_t, xsimd::neon>& v) {
+    return neon_nonzero_lanes(v);
+  }
+};
+#endif
+#if XSIMD_WITH_NEON64
+template <>
+struct u8_nonzero_lanes<xsimd::neon64> {
+  static FASTCORNER_XSIMD_INLINE std::uint64_t of(const xsimd::batch<std::uint8_t, xsimd::neon64>& v) {
+    return neon_nonzero_lanes(v);
+  }
+};
+#endif
+
 template <class B>
 FASTCORNER_XSIMD_INLINE B vmin(const B& a, const B& b) {
   return u8_min_max<typename B::arch_type>::min(a, b);
@@ -170,9 +225,11 @@ FASTCORNER_XSIMD_INLINE bool opposite_pairs_test(const RowWindow<N>& w, int x, c
 // lanes that are not dark candidates are inverted (x -> 255 - x mirrors the strict test and
 // the score exactly in saturating arithmetic), so the dark computation gives their bright
 // strength. m = max(0, M - t) is non-zero exactly for corners, whose strength is m + t.
+// Returns the lanes it stored non-zero, bit i for lane i (the NMS's marks, block_lists.inl).
 template <int N, int n, class B>
-FASTCORNER_XSIMD_INLINE void lane_polarity_block(const RowWindow<N>& w, int x, const B& t,
-                                                 const std::uint8_t* not_dark, std::uint8_t* out) {
+FASTCORNER_XSIMD_INLINE std::uint64_t lane_polarity_block(const RowWindow<N>& w, int x, const B& t,
+                                                          const std::uint8_t* not_dark,
+                                                          std::uint8_t* out) {
   const B zero(static_cast<std::uint8_t>(0));
   const B flip = B::load_unaligned(not_dark);
   const B p = B::load_unaligned(w.row[Circle<N>::kRadius] + x) ^ flip;
@@ -181,6 +238,7 @@ FASTCORNER_XSIMD_INLINE void lane_polarity_block(const RowWindow<N>& w, int x, c
   for (int k = 0; k < N; ++k) ring[k] = ring[k] ^ flip;
   const B m = xsimd::ssub(xsimd::ssub(p, t), best_dark_arc<N, n>(ring));
   xsimd::select(m == zero, zero, xsimd::sadd(m, t)).store_unaligned(out);
+  return u8_nonzero_lanes<typename B::arch_type>::of(m);
 }
 
 #include "../common/block_lists.inl"
@@ -188,13 +246,13 @@ FASTCORNER_XSIMD_INLINE void lane_polarity_block(const RowWindow<N>& w, int x, c
 // One row: zeroed, then the three stages over lists of blocks (block_lists.inl).
 template <int N, int n, class B>
 FASTCORNER_XSIMD_INLINE void classify_row(const RowWindow<N>& w, int x_begin, int x_end,
-                                          const B& t, std::uint8_t* out) {
+                                          const B& t, std::uint8_t* out, std::uint64_t* marks) {
   constexpr int lanes = static_cast<int>(B::size);
   const B zero(static_cast<std::uint8_t>(0));
   const int last = x_end - lanes;  // x_end - x_begin >= lanes
   for (int x = x_begin; x < last; x += lanes) zero.store_unaligned(out + x);
   zero.store_unaligned(out + last);
-  run_block_lists<N, n, lanes>(w, x_begin, last, lanes, t, out);
+  run_block_lists<N, n, lanes>(w, x_begin, last, lanes, t, out, marks);
 }
 
 // One pixel, straight from the definition: for rows narrower than a block.
@@ -233,11 +291,17 @@ void classify_rows(const detail::BandJob& job) {
     RowWindow<N> w;
     for (int dy = -R; dy <= R; ++dy) w.row[dy + R] = image + (y + dy) * stride;
     std::uint8_t* out = strength + (y - y_begin) * out_stride;
+    std::uint64_t* marks = row_marks(job, y);
     if (x_end - x_begin < lanes) {
-      for (int x = x_begin; x < x_end; ++x) out[x] = classify_pixel<N, n>(w, x, t_strict);
+      MarkWriter marker;
+      for (int x = x_begin; x < x_end; ++x) {
+        out[x] = classify_pixel<N, n>(w, x, t_strict);
+        if (marks != nullptr && out[x] != 0) marker.add(marks, x, 1);
+      }
+      marker.flush();
       continue;
     }
-    classify_row<N, n>(w, x_begin, x_end, t, out);
+    classify_row<N, n>(w, x_begin, x_end, t, out, marks);
   }
 }
 
