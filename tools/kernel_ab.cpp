@@ -100,6 +100,10 @@ int main(int argc, char** argv) {
     job.t_strict = 20;
     job.strength_stride = (image.width + 63) & ~63;
     std::vector<std::uint8_t> old_map(16 * job.strength_stride + 128), new_map(old_map.size());
+    // The NMS's marks, as the detector asks for them (a revision before the marks ignores them).
+    std::vector<std::uint64_t> marks(16 * (job.strength_stride / 4096 + 1));
+    job.nonzero_steps = marks.data();
+    job.steps_stride = job.strength_stride / 4096 + 1;
     std::vector<double> old_times, new_times;
     const bool own = image.size.find("-own") != std::string::npos;
     const int n = own ? iterations : std::max(4, iterations / 4);
