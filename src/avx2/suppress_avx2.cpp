@@ -2,9 +2,10 @@
 // the 64-pixel steps that hold a non-zero strength, and the marks of those steps for the
 // kernels that do not make them: the hot path of keypoint output, shared by every kernel
 // on a CPU with AVX2 but the 128- and 512-bit ones (chosen once in dispatch/registry.cpp;
-// src/core/suppress.cpp holds the 16-pixel baseline and every other rule). Keep iff the pixel's score is greater than the largest neighbour's score; scores
-// are strength - offset, saturating at 0, which is monotone, so the largest neighbour
-// score comes from the largest neighbour strength.
+// src/core/suppress.cpp holds the 16-pixel baseline and every other rule). Keep iff the
+// pixel's score is greater than the largest neighbour's score; scores are strength -
+// offset, saturating at 0, which is monotone, so the largest neighbour score comes from
+// the largest neighbour strength.
 #include <immintrin.h>
 
 #include "../../dispatch/kernels.hpp"

@@ -1,10 +1,10 @@
 // The default NMS rule (threshold score, strict NMS) with AVX-512BW, 64 pixels per step, and
 // the marks of the steps that hold a non-zero strength: the rule the 512-bit kernels' frames
-// are suppressed with (dispatch/registry.cpp; the avx2
-// version in src/avx2/suppress_avx2.cpp is the same algorithm 32 pixels per step). Keep iff
-// the pixel's score is greater than the largest neighbour's score; scores are strength -
-// offset, saturating at 0, which is monotone, so the largest neighbour score comes from the
-// largest neighbour strength, and strength > max(rival, offset) is the test.
+// are suppressed with (dispatch/registry.cpp; the avx2 version in src/avx2/suppress_avx2.cpp
+// is the same algorithm 32 pixels per step). Keep iff the pixel's score is greater than the
+// largest neighbour's score; scores are strength - offset, saturating at 0, which is
+// monotone, so the largest neighbour score comes from the largest neighbour strength, and
+// strength > max(rival, offset) is the test.
 #include <immintrin.h>
 
 #include "../../dispatch/kernels.hpp"

@@ -10,7 +10,7 @@
 // 64 lanes) fall in, at most two, marked with add(); the caller flush()es. The bits are
 // gathered in a register while the blocks stay in one word of marks and ORed into it when
 // they leave it or at flush(): a read-modify-write per block would chain the blocks through
-// memory, which cost avx512-vbmi2's expansion loop more than the NMS gained.
+// memory, which took from avx512-vbmi2's expansion loop what its NMS gained.
 struct MarkWriter {
   std::uint64_t* word = nullptr;
   std::uint64_t bits = 0;

@@ -131,9 +131,9 @@ Status run_rows(Workspace& ws, const KernelEntry& kernel, const ImageView& image
   constexpr std::ptrdiff_t kPad = 64;
   const std::size_t cells = static_cast<std::size_t>(kMapRows) * static_cast<std::size_t>(map_stride);
   // The default rule runs only where the marks say a row's 64-pixel steps hold a strength
-  // (dispatch/kernels.hpp): the hand-written x86 kernels mark them as they store, for the
-  // others the rule's `mark` scans the strip. A row's marks have a word more than its steps
-  // need, which the kernels may OR 0 into.
+  // (dispatch/kernels.hpp): the SIMD kernels mark them as they store; for scalar, tree and
+  // reference the rule's `mark` scans the strip. A row's marks have a word more than its
+  // steps need, which the kernels may OR 0 into.
   const bool default_rule = options.nms == Nms::strict && options.score == Score::threshold;
   const int steps = static_cast<int>(map_stride / 64);
   const std::ptrdiff_t mark_stride = steps / 64 + 1;

@@ -2,10 +2,10 @@
 // rule's baseline over marked steps (dispatch/kernels.hpp) and its marks, and every rule over
 // a span (suppress_span).
 //
-// In a span, the trick is to have no data-dependent branch per corner: non-zero bytes are found eight
-// at a time (a whole zero word, most of the map, costs one test), each one's neighbours are
-// reduced with max and compared once, and the survivor is appended unconditionally with
-// the count advanced by the comparison's result. A short-circuit chain of eight compares
+// In a span, the trick is to have no data-dependent branch per corner: non-zero bytes are
+// found eight at a time (a whole zero word, most of the map, costs one test), each one's
+// neighbours are reduced with max and compared once, and the survivor is appended
+// unconditionally with the count advanced by the comparison's result. A short-circuit chain of eight compares
 // mispredicts on real images; this does not.
 #include "suppress.hpp"
 
