@@ -48,8 +48,11 @@ constexpr StrictNms kSuppress512{nullptr, nullptr};
 constexpr StrictNms kSuppress128{&suppress_strict_steps_baseline, &mark_nonzero_steps_baseline};
 // The SIMD kernels mark the steps of the map that hold a strength as they store them
 // (BandJob::nonzero_steps), which spares the NMS a scan of the whole map; scalar, tree and
-// reference leave it to the scan.
-constexpr bool kMarksSteps = true;
+// reference leave it to the scan. So does avx512-vbmi2, though it can mark: in its expansion
+// loop of a few cycles per block the marks cost a fifth of the kernel, and the scan of a
+// strip still in cache less (scripts/detector-ab.sh: 0.906 with the scan, all 12 frames
+// faster; docs/kernels-x86.md, tenth session).
+constexpr bool kMarksSteps = true, kScanMarks = false;
 #ifdef FASTCORNER_WITH_AVX2
 constexpr ClassifyBandFn kAvx2 = &avx2::classify_band;
 #else
@@ -158,7 +161,7 @@ const KernelEntry kRegistry[] = {
     // without compaction does the same work per cycle on blocks that pass the pre-tests more
     // often (0.96x to 0.99x).
     {"avx512-vbmi2", "x86 AVX-512 VBMI2, 64 pixels per step, candidate lanes compacted",
-     kAvx512Vbmi2, has_avx512vbmi2, true, kSuppress512, kMarksSteps},
+     kAvx512Vbmi2, has_avx512vbmi2, true, kSuppress512, kScanMarks},
     {"avx2", "x86 AVX2, 32 pixels per step", kAvx2, has_avx2, true, {}, kMarksSteps},
     {"avx512", "x86 AVX-512BW, 64 pixels per step", kAvx512, has_avx512bw, true, kSuppress512,
      kMarksSteps},
