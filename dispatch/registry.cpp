@@ -48,7 +48,7 @@ constexpr StrictNms kSuppress512{nullptr, nullptr};
 constexpr StrictNms kSuppress128{&suppress_strict_steps_baseline, &mark_nonzero_steps_baseline};
 // The SIMD kernels mark the steps of the map that hold a strength as they store them
 // (BandJob::nonzero_steps), which spares the NMS a scan of the whole map; scalar, tree and
-// reference leave it to the scan. So does avx512-vbmi2, though it can mark: in its expansion
+// reference leave it to the scan. So does avx512-vbmi2, which no longer marks: in its expansion
 // loop of a few cycles per block the marks cost a fifth of the kernel, and the scan of a
 // strip still in cache less (scripts/detector-ab.sh: 0.906 with the scan, all 12 frames
 // faster; docs/kernels-x86.md, tenth session).

@@ -480,8 +480,6 @@ struct CompactChunk {
   std::ptrdiff_t at[kCompactBlocks];  // a block's centres: base.row[kRadius] + at
   std::uint8_t* out[kCompactBlocks];  // its strengths
   std::uint64_t lanes[kCompactBlocks];  // its candidate lanes, among those it owns
-  std::uint64_t* marks[kCompactBlocks];  // its row's marks for the NMS, or nullptr
-  int x[kCompactBlocks];                 // its place in that row
 };
 
 // Vector k of the block at offset `at` from the window: ring pixel k for k < N, the centre
@@ -561,14 +559,10 @@ __attribute__((noinline)) void test_chunk(CompactChunk<N>& c, typename O::V tv) 
   }
   if (fill != 0) O::store(strength + full, line_strength(line));  // stale lanes past the last
   int from = 0;
-  MarkWriter marker;
   for (int i = 0; i < c.blocks; ++i) {
-    const V block = O::expand(c.lanes[i], O::load(strength + from));
-    O::store_lanes(c.out[i], c.lanes[i], block);
-    if (c.marks[i] != nullptr) marker.add(c.marks[i], c.x[i], O::nonzero_lanes(block));
+    O::store_lanes(c.out[i], c.lanes[i], O::expand(c.lanes[i], O::load(strength + from)));
     from += O::count(c.lanes[i]);
   }
-  marker.flush();
   c.blocks = 0;
 }
 
@@ -595,8 +589,7 @@ struct RowParts {
 template <int N, int n>
 __attribute__((always_inline)) inline void list_part(CompactChunk<N>& c, const RowWindow<N>& w,
                                                      const RowParts<N>& parts, int k, int x_begin,
-                                                     typename O::V tv, std::uint8_t* out,
-                                                     std::uint64_t* marks) {
+                                                     typename O::V tv, std::uint8_t* out) {
   using V = typename O::V;
   constexpr int W = O::kLanes;
   const int part = parts.begin(k), part_end = parts.end(k), last = parts.last, grid = parts.grid;
@@ -609,8 +602,6 @@ __attribute__((always_inline)) inline void list_part(CompactChunk<N>& c, const R
     c.at[blocks] = row + x;
     c.out[blocks] = out + x;
     c.lanes[blocks] = lanes & region;
-    c.marks[blocks] = marks;
-    c.x[blocks] = x;
     blocks += (lanes & region) != 0;
   };
   if (k == 0 && grid != x_begin)  // a first block at x_begin, before the grid
@@ -713,15 +704,13 @@ void classify_rows(const detail::BandJob& job) {
     const bool more = y < job.y_end;
     RowWindow<N> w{};
     std::uint8_t* out = nullptr;
-    std::uint64_t* marks = nullptr;
     RowParts<N> parts{};
     if (more) {
       for (int dy = -R; dy <= R; ++dy) w.row[dy + R] = job.image + (y + dy) * job.stride;
       w.shifted_end = job.width - 2 * W;
       out = job.strength + (y - job.y_begin) * job.strength_stride;
-      marks = row_marks(job, y);
-      if (narrow) {
-        classify_pixels<N, n>(w, x_begin, x_end, t, out, marks);
+      if (narrow) {  // no marks: the detector scans this kernel's map (dispatch/registry.cpp)
+        classify_pixels<N, n>(w, x_begin, x_end, t, out, nullptr);
         ++y;
         continue;
       }
@@ -731,7 +720,7 @@ void classify_rows(const detail::BandJob& job) {
       test_chunk<N, n>(chunk, tv);
       if (!more) break;
     }
-    list_part<N, n>(chunk, w, parts, k, x_begin, tv, out, marks);
+    list_part<N, n>(chunk, w, parts, k, x_begin, tv, out);
     if (parts.final(k)) {
       ++y;
       k = 0;
