@@ -23,33 +23,33 @@ namespace hwy_avx2 { void classify_band(const detail::BandJob& job); }
 namespace hwy_avx3 { void classify_band(const detail::BandJob& job); }
 namespace hwy_neon { void classify_band(const detail::BandJob& job); }
 
-// The default NMS rule (threshold score, strict NMS) over the 64-pixel steps of a strength
-// row that `steps` lists (bit b: the pixels [x0 + 64 b, x0 + 64 b + 64), x0 a multiple of
-// 4096): the survivors' x and score, in ascending x; returns how many, at most 2048 (no two
-// neighbours both survive). The rows are readable over [x - 1, x + 64] for each listed step
-// at x. A kernel's marks (BandJob::nonzero_steps) or `mark` say which steps to list: the
+// The default NMS rule (threshold score, strict NMS) on a list of 64-pixel steps of the
+// strength map: bit j of keep[i] is set iff the pixel at[i] + j survives (its strength is
+// non-zero and its score, strength - offset saturating at 0, is greater than each of its
+// eight neighbours'). The rows above and below a step are at at[i] - stride and
+// at[i] + stride; each of the three is readable over [at[i] - 1, at[i] + 64]. The detector
+// lists only the steps its marks hold (a kernel's BandJob::nonzero_steps or `mark`): the
 // others hold only zeroes, and a zero strength never survives, so the map is read only where
-// there is something to find.
-using SuppressStepsFn = int (*)(const std::uint8_t* up, const std::uint8_t* cur,
-                                const std::uint8_t* down, int offset, int x0, std::uint64_t steps,
-                                std::int32_t* xs, std::int32_t* scores);
+// there is something to find. One call per batch of steps, over several rows, so that the
+// only branches are the loop's (the survivors are listed apart: list_survivors,
+// src/core/suppress.hpp).
+using KeepStepsFn = void (*)(const std::uint8_t* const* at, int count, std::ptrdiff_t stride,
+                             int offset, std::uint64_t* keep);
 // ORs into words[b / 64] bit b % 64 for each 64-pixel step b < count of a strength row that
 // holds a non-zero strength: the marks for the kernels that do not make their own.
 using MarkStepsFn = void (*)(const std::uint8_t* row, int count, std::uint64_t* words);
 struct StrictNms {
-  SuppressStepsFn suppress;
+  KeepStepsFn keep;
   MarkStepsFn mark;
 };
 namespace avx2 {
-int suppress_strict_steps(const std::uint8_t* up, const std::uint8_t* cur, const std::uint8_t* down,
-                          int offset, int x0, std::uint64_t steps, std::int32_t* xs,
-                          std::int32_t* scores);
+void keep_strict_steps(const std::uint8_t* const* at, int count, std::ptrdiff_t stride, int offset,
+                       std::uint64_t* keep);
 void mark_nonzero_steps(const std::uint8_t* row, int count, std::uint64_t* words);
 }
 namespace avx512 {
-int suppress_strict_steps(const std::uint8_t* up, const std::uint8_t* cur, const std::uint8_t* down,
-                          int offset, int x0, std::uint64_t steps, std::int32_t* xs,
-                          std::int32_t* scores);
+void keep_strict_steps(const std::uint8_t* const* at, int count, std::ptrdiff_t stride, int offset,
+                       std::uint64_t* keep);
 void mark_nonzero_steps(const std::uint8_t* row, int count, std::uint64_t* words);
 }
 namespace detail {

@@ -41,11 +41,11 @@ constexpr ClassifyBandFn kAvx512 = nullptr;
 // with the avx512 kernel), and the 128-bit ones' baseline, 16 pixels per SSE2 step
 // (src/core/suppress.cpp). The others use the CPU's choice (strict_nms: AVX2).
 #ifdef FASTCORNER_WITH_AVX512
-constexpr StrictNms kSuppress512{&avx512::suppress_strict_steps, &avx512::mark_nonzero_steps};
+constexpr StrictNms kSuppress512{&avx512::keep_strict_steps, &avx512::mark_nonzero_steps};
 #else
 constexpr StrictNms kSuppress512{nullptr, nullptr};
 #endif
-constexpr StrictNms kSuppress128{&suppress_strict_steps_baseline, &mark_nonzero_steps_baseline};
+constexpr StrictNms kSuppress128{&keep_strict_steps_baseline, &mark_nonzero_steps_baseline};
 // The SIMD kernels mark the steps of the map that hold a strength as they store them
 // (BandJob::nonzero_steps), which spares the NMS a scan of the whole map; scalar, tree and
 // reference leave it to the scan. So does avx512-vbmi2, which no longer marks: in its expansion
@@ -237,7 +237,7 @@ const KernelEntry* find_kernel(const char* name) noexcept {
 StrictNms strict_nms() noexcept {
 #ifdef FASTCORNER_WITH_AVX2
   static const StrictNms chosen =
-      has_avx2() ? StrictNms{&avx2::suppress_strict_steps, &avx2::mark_nonzero_steps}
+      has_avx2() ? StrictNms{&avx2::keep_strict_steps, &avx2::mark_nonzero_steps}
                  : StrictNms{nullptr, nullptr};
   return chosen;
 #else

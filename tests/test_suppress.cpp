@@ -27,7 +27,8 @@ struct Map {  // three rows of a strength map, zero-padded like the detector's
   int width;  // a multiple of 64, as the detector's map rows
   std::vector<std::uint8_t> bytes;
   Map(int w) : width(w), bytes(3 * (w + 2 * kPad)) {}
-  std::uint8_t* row(int r) { return bytes.data() + r * (width + 2 * kPad) + kPad; }
+  std::uint8_t* row(int r) { return bytes.data() + r * stride() + kPad; }
+  std::ptrdiff_t stride() const { return width + 2 * kPad; }
 };
 
 // keep iff max(0, s - offset) > max(0, max of the 8 neighbours - offset), s non-zero.
@@ -78,40 +79,57 @@ void check(StrictNms nms, const char* name) {
     std::vector<std::uint64_t> marks(want_marks.size(), 0);
     nms.mark(m.row(1), width / 64, marks.data());
     ASSERT_EQ(marks, want_marks) << name << " marks, width " << width << " round " << round;
-    // the rule over the marked steps, a word of marks at a time, as the detector runs it
-    std::vector<std::int32_t> xs(fastcorner::detail::kSuppressSpan), scores(xs.size());
+    // the rule on the marked steps in batches, as the detector runs it: the batches of a
+    // three-row map hold one row's steps, so a short batch size makes several per row
     std::vector<int> got_x, got_s;
-    for (std::size_t i = 0; i < marks.size(); ++i) {
-      const int n = nms.suppress(m.row(0), m.row(1), m.row(2), offset, static_cast<int>(4096 * i),
-                                 marks[i], xs.data(), scores.data());
-      got_x.insert(got_x.end(), xs.begin(), xs.begin() + n);
-      got_s.insert(got_s.end(), scores.begin(), scores.begin() + n);
-    }
+    fastcorner::detail::StepBatch batch;
+    std::vector<fastcorner::Keypoint> kps(fastcorner::detail::StepBatch::kMostSurvivors);
+    const int batch_size = 1 + static_cast<int>(rng() % fastcorner::detail::StepBatch::kSteps);
+    auto flush = [&] {
+      nms.keep(batch.at, batch.count, m.stride(), offset, batch.keep);
+      const int n = fastcorner::detail::list_survivors(batch, offset, kps.data());
+      for (int i = 0; i < n; ++i) {
+        ASSERT_EQ(kps[i].y, 1) << name;
+        got_x.push_back(kps[i].x);
+        got_s.push_back(kps[i].score);
+      }
+      batch.count = 0;
+    };
+    for (std::size_t i = 0; i < marks.size(); ++i)
+      for (std::uint64_t steps = marks[i]; steps != 0; steps &= steps - 1) {
+        if (batch.count == batch_size) flush();
+        const int x = static_cast<int>(64 * (64 * i + __builtin_ctzll(steps)));
+        batch.at[batch.count] = m.row(1) + x;
+        batch.x[batch.count] = x;
+        batch.y[batch.count] = 1;
+        ++batch.count;
+      }
+    flush();
     ASSERT_EQ(got_x, want_x) << name << " width " << width << " round " << round;
     ASSERT_EQ(got_s, want_s) << name << " width " << width << " round " << round;
   }
 }
 
 TEST(SuppressStrict, BaselineEqualsTheRule) {
-  check(StrictNms{&fastcorner::detail::suppress_strict_steps_baseline,
+  check(StrictNms{&fastcorner::detail::keep_strict_steps_baseline,
                   &fastcorner::detail::mark_nonzero_steps_baseline},
         "baseline");
 }
 
 TEST(SuppressStrict, TheChosenIsaVersionEqualsTheRule) {
   const StrictNms chosen = fastcorner::detail::strict_nms();
-  if (chosen.suppress == nullptr) GTEST_SKIP() << "no ISA version for this CPU and build: the baseline runs";
+  if (chosen.keep == nullptr) GTEST_SKIP() << "no ISA version for this CPU and build: the baseline runs";
   check(chosen, "ISA version");
 }
 
 TEST(SuppressStrict, TheKernelsOwnVersionsEqualTheRule) {
-  std::vector<fastcorner::SuppressStepsFn> checked;  // several kernels share one
+  std::vector<fastcorner::KeepStepsFn> checked;  // several kernels share one
   for (std::size_t i = 0; i < fastcorner::detail::registry_size(); ++i) {
     const fastcorner::detail::KernelEntry& k = fastcorner::detail::registry_entry(i);
-    if (k.suppress.suppress == nullptr || !fastcorner::detail::usable(k)) continue;
-    if (std::find(checked.begin(), checked.end(), k.suppress.suppress) != checked.end()) continue;
+    if (k.suppress.keep == nullptr || !fastcorner::detail::usable(k)) continue;
+    if (std::find(checked.begin(), checked.end(), k.suppress.keep) != checked.end()) continue;
     check(k.suppress, k.name);
-    checked.push_back(k.suppress.suppress);
+    checked.push_back(k.suppress.keep);
   }
   if (checked.empty()) GTEST_SKIP() << "no usable kernel with its own NMS in this build and CPU";
 }

@@ -1,11 +1,11 @@
-// The default NMS rule (threshold score, strict NMS) with AVX2, 32 pixels per step, over
-// the 64-pixel steps that hold a non-zero strength, and the marks of those steps for the
-// kernels that do not make them: the hot path of keypoint output, shared by every kernel
+// The default NMS rule (threshold score, strict NMS) with AVX2, 32 pixels per vector, on a
+// list of the 64-pixel steps that hold a non-zero strength, and the marks of those steps for
+// the kernels that do not make them: the hot path of keypoint output, shared by every kernel
 // on a CPU with AVX2 but the 128- and 512-bit ones (chosen once in dispatch/registry.cpp;
-// src/core/suppress.cpp holds the 16-pixel baseline and every other rule). Keep iff the
-// pixel's score is greater than the largest neighbour's score; scores are strength -
-// offset, saturating at 0, which is monotone, so the largest neighbour score comes from
-// the largest neighbour strength.
+// src/core/suppress.cpp holds the 16-pixel baseline, the survivors' listing and every other
+// rule). Keep iff the pixel's score is greater than the largest neighbour's score; scores
+// are strength - offset, saturating at 0, which is monotone, so the largest neighbour score
+// comes from the largest neighbour strength.
 #include <immintrin.h>
 
 #include "../../dispatch/kernels.hpp"
@@ -18,39 +18,31 @@ inline __m256i load(const std::uint8_t* p) {
   return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
 }
 
-// Survivors among [x, x + 32): bit i for x + i. score > subs(r, offset) for the largest
+// Survivors among [at, at + 32): bit i for at + i. score > subs(r, offset) for the largest
 // neighbour strength r holds iff strength > max(r, offset) (both sides saturate at offset),
 // so the scores themselves are never formed.
-inline unsigned keep_32(const std::uint8_t* up, const std::uint8_t* cur, const std::uint8_t* down,
-                        int x, __m256i offset) {
-  const __m256i above = _mm256_max_epu8(_mm256_max_epu8(load(up + x - 1), load(up + x)), load(up + x + 1));
-  const __m256i below =
-      _mm256_max_epu8(_mm256_max_epu8(load(down + x - 1), load(down + x)), load(down + x + 1));
-  const __m256i beside = _mm256_max_epu8(_mm256_max_epu8(load(cur + x - 1), load(cur + x + 1)), offset);
+inline unsigned keep_32(const std::uint8_t* at, std::ptrdiff_t stride, __m256i offset) {
+  const std::uint8_t* up = at - stride;
+  const std::uint8_t* down = at + stride;
+  const __m256i above = _mm256_max_epu8(_mm256_max_epu8(load(up - 1), load(up)), load(up + 1));
+  const __m256i below = _mm256_max_epu8(_mm256_max_epu8(load(down - 1), load(down)), load(down + 1));
+  const __m256i beside = _mm256_max_epu8(_mm256_max_epu8(load(at - 1), load(at + 1)), offset);
   const __m256i rival = _mm256_max_epu8(_mm256_max_epu8(above, below), beside);
   // strength > rival iff strength - rival (saturating) is non-zero
   const __m256i not_greater =
-      _mm256_cmpeq_epi8(_mm256_subs_epu8(load(cur + x), rival), _mm256_setzero_si256());
+      _mm256_cmpeq_epi8(_mm256_subs_epu8(load(at), rival), _mm256_setzero_si256());
   return ~static_cast<unsigned>(_mm256_movemask_epi8(not_greater));
 }
 
-#include "../common/append_kept.inl"
-
 }  // namespace
 
-int suppress_strict_steps(const std::uint8_t* up, const std::uint8_t* cur, const std::uint8_t* down,
-                          int offset, int x0, std::uint64_t steps, std::int32_t* xs,
-                          std::int32_t* scores) {
+void keep_strict_steps(const std::uint8_t* const* at, int count, std::ptrdiff_t stride, int offset,
+                       std::uint64_t* keep) {
   const __m256i offset_v = _mm256_set1_epi8(static_cast<char>(offset));
-  int n = 0;
-  for (; steps != 0; steps &= steps - 1) {
-    const int x = x0 + 64 * __builtin_ctzll(steps);
-    const std::uint64_t keep = keep_32(up, cur, down, x, offset_v) |
-                               std::uint64_t{keep_32(up, cur, down, x + 32, offset_v)} << 32;
-    n = append_kept(keep, cur, x, offset, xs, scores, n);
-  }
+  for (int i = 0; i < count; ++i)
+    keep[i] = keep_32(at[i], stride, offset_v) |
+              std::uint64_t{keep_32(at[i] + 32, stride, offset_v)} << 32;
   _mm256_zeroupper();
-  return n;
 }
 
 void mark_nonzero_steps(const std::uint8_t* row, int count, std::uint64_t* words) {

@@ -15,32 +15,24 @@ namespace {
 
 inline __m512i load(const std::uint8_t* p) { return _mm512_loadu_si512(p); }
 
-// Survivors among [x, x + 64): bit i for x + i.
-inline std::uint64_t keep_64(const std::uint8_t* up, const std::uint8_t* cur, const std::uint8_t* down,
-                             int x, __m512i offset) {
-  const __m512i above = _mm512_max_epu8(_mm512_max_epu8(load(up + x - 1), load(up + x)), load(up + x + 1));
-  const __m512i below =
-      _mm512_max_epu8(_mm512_max_epu8(load(down + x - 1), load(down + x)), load(down + x + 1));
-  const __m512i beside = _mm512_max_epu8(_mm512_max_epu8(load(cur + x - 1), load(cur + x + 1)), offset);
+// Survivors among [at, at + 64): bit i for at + i.
+inline std::uint64_t keep_64(const std::uint8_t* at, std::ptrdiff_t stride, __m512i offset) {
+  const std::uint8_t* up = at - stride;
+  const std::uint8_t* down = at + stride;
+  const __m512i above = _mm512_max_epu8(_mm512_max_epu8(load(up - 1), load(up)), load(up + 1));
+  const __m512i below = _mm512_max_epu8(_mm512_max_epu8(load(down - 1), load(down)), load(down + 1));
+  const __m512i beside = _mm512_max_epu8(_mm512_max_epu8(load(at - 1), load(at + 1)), offset);
   const __m512i rival = _mm512_max_epu8(_mm512_max_epu8(above, below), beside);
-  return _mm512_cmpgt_epu8_mask(load(cur + x), rival);
+  return _mm512_cmpgt_epu8_mask(load(at), rival);
 }
-
-#include "../common/append_kept.inl"
 
 }  // namespace
 
-int suppress_strict_steps(const std::uint8_t* up, const std::uint8_t* cur, const std::uint8_t* down,
-                          int offset, int x0, std::uint64_t steps, std::int32_t* xs,
-                          std::int32_t* scores) {
+void keep_strict_steps(const std::uint8_t* const* at, int count, std::ptrdiff_t stride, int offset,
+                       std::uint64_t* keep) {
   const __m512i offset_v = _mm512_set1_epi8(static_cast<char>(offset));
-  int n = 0;
-  for (; steps != 0; steps &= steps - 1) {
-    const int x = x0 + 64 * __builtin_ctzll(steps);
-    n = append_kept(keep_64(up, cur, down, x, offset_v), cur, x, offset, xs, scores, n);
-  }
+  for (int i = 0; i < count; ++i) keep[i] = keep_64(at[i], stride, offset_v);
   _mm256_zeroupper();
-  return n;
 }
 
 void mark_nonzero_steps(const std::uint8_t* row, int count, std::uint64_t* words) {

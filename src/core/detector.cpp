@@ -28,15 +28,22 @@ namespace {
 constexpr int kStripRows = 16;
 
 // Where the keypoints go: the caller's buffer (counting past its capacity) or a vector.
+// push() takes survivors in raster order, as keypoints (the default rule) or as one row's
+// x and scores (suppress_span).
 struct BufferSink {
   Keypoint* out;
   std::size_t capacity;
   std::size_t found = 0;
   void begin() {}
-  // A span's survivors of row y, in order; those past the capacity are only counted.
+  std::size_t room() const { return found < capacity ? capacity - found : 0; }
+  // Those past the capacity are only counted.
+  void push(const Keypoint* kps, int n) {
+    const std::size_t kept = std::min(static_cast<std::size_t>(n), room());
+    if (kept != 0) std::memcpy(out + found, kps, kept * sizeof(Keypoint));
+    found += static_cast<std::size_t>(n);
+  }
   void push(const std::int32_t* xs, int y, const std::int32_t* scores, int n) {
-    const std::size_t room = found < capacity ? capacity - found : 0;
-    const int kept = static_cast<std::size_t>(n) < room ? n : static_cast<int>(room);
+    const int kept = static_cast<int>(std::min(static_cast<std::size_t>(n), room()));
     for (int i = 0; i < kept; ++i) out[found + i] = Keypoint{xs[i], y, scores[i]};
     found += static_cast<std::size_t>(n);
   }
@@ -45,6 +52,10 @@ struct VectorSink {
   std::vector<Keypoint>* out;
   std::size_t found = 0;
   void begin() { out->clear(); }  // only once the input is known to be valid
+  void push(const Keypoint* kps, int n) {
+    out->insert(out->end(), kps, kps + n);
+    found += static_cast<std::size_t>(n);
+  }
   void push(const std::int32_t* xs, int y, const std::int32_t* scores, int n) {
     for (int i = 0; i < n; ++i) out->push_back(Keypoint{xs[i], y, scores[i]});
     found += static_cast<std::size_t>(n);
@@ -95,6 +106,10 @@ bool Workspace::reserve(std::size_t strength_cells, std::size_t sad_cells,
     marks.reset(new (std::nothrow) std::uint64_t[mark_words]);
     marks_capacity = marks ? mark_words : 0;
     if (!marks) return false;
+  }
+  if (mark_words > 0 && !survivors) {
+    survivors.reset(new (std::nothrow) Keypoint[StepBatch::kMostSurvivors]);
+    if (!survivors) return false;
   }
   return true;
 }
@@ -149,27 +164,45 @@ Status run_rows(Workspace& ws, const KernelEntry& kernel, const ImageView& image
   auto marks_row = [&](int y) { return ws.marks.get() + (y - strip + 2) * mark_stride; };
 
   const int offset = inclusive ? 0 : 1;
-  // NMS and output of one row (suppress.cpp), in spans so the survivors fit on the stack.
+  // NMS and output (suppress.cpp). The default rule's implementation is looked up once
+  // (the kernel's own, or the CPU's): at 1920x1080 most rows hold only a few corners, and a
+  // per-call dispatch cost about 1% of the frame.
   const SuppressRule rule{options.nms, options.score, offset};
-  // The default rule's implementation, looked up once (the kernel's own, or the CPU's): at
-  // 1920x1080 most rows hold only a few corners, and the per-span dispatch cost about 1% of
-  // the frame.
-  const StrictNms nms = kernel.suppress.suppress != nullptr ? kernel.suppress : default_strict_nms();
+  const StrictNms nms = kernel.suppress.keep != nullptr ? kernel.suppress : default_strict_nms();
   const bool kernel_marks = default_rule && kernel.marks_steps;
-  static_assert(kSuppressSpan >= 2048, "a word of marks (4096 pixels) keeps up to 2048");
+  // The default rule on the marked steps of rows [y_from, y_to), in batches that span rows:
+  // the loops over a batch (the rule, the steps with survivors) exit once per batch, where
+  // loops per row and per step mispredicted their exits on every other row and step. That
+  // cost little while the same frame ran again and again, and 10 to 30% of the frame after
+  // other work (a cv::FAST call, another frame): docs/kernels-x86.md, eleventh session.
+  auto emit_marked_rows = [&](int y_from, int y_to) {
+    StepBatch batch;
+    Keypoint* const kps = ws.survivors.get();
+    auto flush = [&] {
+      nms.keep(batch.at, batch.count, map_stride, offset, batch.keep);
+      sink.push(kps, list_survivors(batch, offset, kps));
+      batch.count = 0;
+    };
+    for (int y = y_from; y < y_to; ++y) {
+      const std::uint64_t* marks = marks_row(y);
+      std::uint8_t* row = map_row(y);
+      for (std::ptrdiff_t i = 0; i < mark_stride; ++i) {
+        for (std::uint64_t steps = marks[i]; steps != 0; steps &= steps - 1) {
+          if (batch.count == StepBatch::kSteps) flush();
+          const int x = static_cast<int>(64 * (64 * i + __builtin_ctzll(steps)));
+          batch.at[batch.count] = row + x;
+          batch.x[batch.count] = x;
+          batch.y[batch.count] = y;
+          ++batch.count;
+        }
+      }
+    }
+    if (batch.count != 0) flush();
+  };
+  // Every other rule, one row in spans, so the survivors fit on the stack.
   const int scan_end = ((w - r) + 7) & ~7;  // whole words; the map is zero past w - r
   auto emit_row = [&](int y) {
     std::int32_t xs[kSuppressSpan], scores[kSuppressSpan];
-    if (default_rule) {
-      const std::uint64_t* marks = marks_row(y);
-      for (std::ptrdiff_t i = 0; i < mark_stride; ++i) {
-        if (marks[i] == 0) continue;
-        const int n = nms.suppress(map_row(y - 1), map_row(y), map_row(y + 1), offset,
-                                   static_cast<int>(4096 * i), marks[i], xs, scores);
-        sink.push(xs, y, scores, n);
-      }
-      return;
-    }
     SuppressRows rows{{map_row(y - 1), map_row(y), map_row(y + 1)}, {nullptr, nullptr, nullptr}};
     if (sad) rows.sad[0] = sad_row(y - 1), rows.sad[1] = sad_row(y), rows.sad[2] = sad_row(y + 1);
     for (int x = 0; x < scan_end; x += kSuppressSpan) {
@@ -207,7 +240,12 @@ Status run_rows(Workspace& ws, const KernelEntry& kernel, const ImageView& image
     if (sad)
       for (int y = s; y < e; ++y) sad_scores_row(job, y, map_row(y), offset == 0 ? 1 : 0, sad_row(y));
     const int ready = e == cls_end ? out_end : std::min(out_end, e - halo);
-    for (; next_out < ready; ++next_out) emit_row(next_out);
+    if (default_rule) {
+      if (next_out < ready) emit_marked_rows(next_out, ready);
+      next_out = ready > next_out ? ready : next_out;
+    } else {
+      for (; next_out < ready; ++next_out) emit_row(next_out);
+    }
   }
   return Status::ok;
 }

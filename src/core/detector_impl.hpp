@@ -19,6 +19,9 @@ struct Workspace {
   std::size_t sad_capacity = 0;
   std::unique_ptr<std::uint64_t[]> marks;  // the NMS's marks: the map's non-zero 64-pixel steps
   std::size_t marks_capacity = 0;
+  // The default rule's survivors of one batch of steps (StepBatch::kMostSurvivors, with the
+  // marks): 24 KiB that would otherwise sit on the stack of every thread that detects.
+  std::unique_ptr<Keypoint[]> survivors;
   bool reserve(std::size_t strength_cells, std::size_t sad_cells, std::size_t mark_words) noexcept;
 };
 

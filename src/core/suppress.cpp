@@ -1,6 +1,6 @@
-// Non-maximum suppression and keypoint listing for one row of the strength map: the default
-// rule's baseline over marked steps (dispatch/kernels.hpp) and its marks, and every rule over
-// a span (suppress_span).
+// Non-maximum suppression and keypoint listing: the default rule's baseline on a list of
+// marked steps (dispatch/kernels.hpp) and its marks, the listing of its survivors, and every
+// rule over a span of one row (suppress_span).
 //
 // In a span, the trick is to have no data-dependent branch per corner: non-zero bytes are
 // found eight at a time (a whole zero word, most of the map, costs one test), each one's
@@ -35,49 +35,47 @@ inline std::uint64_t load_word(const std::uint8_t* p) {
   return w;
 }
 
-// The default rule (threshold score, strict NMS) on 16 pixels [x, x + 16) at once: keep iff
-// the score is greater than the largest neighbour's score. Scores are strength - offset
+// The default rule (threshold score, strict NMS) on 16 pixels [at, at + 16) at once: keep
+// iff the score is greater than the largest neighbour's score. Scores are strength - offset
 // (saturating at 0), which is monotone, so the largest neighbour score comes from the
-// largest neighbour strength. Reads x - 1 .. x + 16 of the three rows; returns a bit per
-// pixel (bit i for x + i).
+// largest neighbour strength. Reads at - 1 .. at + 16 of the row and of the rows at
+// -/+ stride; returns a bit per pixel (bit i for at + i).
 #if defined(__SSE2__)
-inline unsigned strict_threshold_keep_16(const std::uint8_t* up, const std::uint8_t* cur,
-                                         const std::uint8_t* down, int x, __m128i offset) {
-  auto at = [x](const std::uint8_t* row, int dx) {
-    return _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + x + dx));
+inline unsigned strict_threshold_keep_16(const std::uint8_t* at, std::ptrdiff_t stride, __m128i offset) {
+  auto row = [at, stride](std::ptrdiff_t r, int dx) {
+    return _mm_loadu_si128(reinterpret_cast<const __m128i*>(at + r * stride + dx));
   };
-  const __m128i above = _mm_max_epu8(_mm_max_epu8(at(up, -1), at(up, 0)), at(up, 1));
-  const __m128i below = _mm_max_epu8(_mm_max_epu8(at(down, -1), at(down, 0)), at(down, 1));
-  const __m128i beside = _mm_max_epu8(at(cur, -1), at(cur, 1));
+  const __m128i above = _mm_max_epu8(_mm_max_epu8(row(-1, -1), row(-1, 0)), row(-1, 1));
+  const __m128i below = _mm_max_epu8(_mm_max_epu8(row(1, -1), row(1, 0)), row(1, 1));
+  const __m128i beside = _mm_max_epu8(row(0, -1), row(0, 1));
   const __m128i largest = _mm_max_epu8(_mm_max_epu8(above, below), beside);
-  const __m128i score = _mm_subs_epu8(at(cur, 0), offset);
+  const __m128i score = _mm_subs_epu8(row(0, 0), offset);
   const __m128i rival = _mm_subs_epu8(largest, offset);
   // score > rival iff score - rival (saturating) is non-zero
   const __m128i not_greater = _mm_cmpeq_epi8(_mm_subs_epu8(score, rival), _mm_setzero_si128());
   return ~static_cast<unsigned>(_mm_movemask_epi8(not_greater)) & 0xffffu;
 }
 #else
-inline unsigned strict_threshold_keep_16(const std::uint8_t* up, const std::uint8_t* cur,
-                                         const std::uint8_t* down, int x, int offset) {
+inline unsigned strict_threshold_keep_16(const std::uint8_t* at, std::ptrdiff_t stride, int offset) {
+  const std::uint8_t* up = at - stride;
+  const std::uint8_t* down = at + stride;
   unsigned keep = 0;
-  for (int i = 0; i < 16; ++i) {
-    const int c = x + i;
+  for (int c = 0; c < 16; ++c) {
     int m = up[c - 1] > up[c] ? up[c - 1] : up[c];
     m = m > up[c + 1] ? m : up[c + 1];
-    m = m > cur[c - 1] ? m : cur[c - 1];
-    m = m > cur[c + 1] ? m : cur[c + 1];
+    m = m > at[c - 1] ? m : at[c - 1];
+    m = m > at[c + 1] ? m : at[c + 1];
     m = m > down[c - 1] ? m : down[c - 1];
     m = m > down[c] ? m : down[c];
     m = m > down[c + 1] ? m : down[c + 1];
     const int sm = m > offset ? m - offset : 0;
-    const int sc = cur[c] > offset ? cur[c] - offset : 0;
-    keep |= static_cast<unsigned>(sc > sm) << i;
+    const int sc = at[c] > offset ? at[c] - offset : 0;
+    keep |= static_cast<unsigned>(sc > sm) << c;
   }
   return keep;
 }
 #endif
 
-#include "../common/append_kept.inl"
 
 // Are the 64 bytes at p all zero? Most of the map is, so this is the hot loop of the scan.
 inline bool stretch_is_zero(const std::uint8_t* p) {
@@ -97,23 +95,53 @@ inline bool stretch_is_zero(const std::uint8_t* p) {
 
 }  // namespace
 
-// The default rule, threshold score with strict NMS, over the listed 64-pixel steps, 16
+// The default rule, threshold score with strict NMS, on the listed 64-pixel steps, 16
 // pixels at a time without a branch per pixel.
-int suppress_strict_steps_baseline(const std::uint8_t* up, const std::uint8_t* cur,
-                                   const std::uint8_t* down, int offset, int x0,
-                                   std::uint64_t steps, std::int32_t* xs,
-                                   std::int32_t* scores) noexcept {
+void keep_strict_steps_baseline(const std::uint8_t* const* at, int count, std::ptrdiff_t stride,
+                                int offset, std::uint64_t* keep) noexcept {
 #if defined(__SSE2__)
   const __m128i offset_v = _mm_set1_epi8(static_cast<char>(offset));
 #else
   const int offset_v = offset;
 #endif
-  int n = 0;
-  for (; steps != 0; steps &= steps - 1) {
-    const int x = x0 + 64 * __builtin_ctzll(steps);
+  for (int i = 0; i < count; ++i) {
+    std::uint64_t k = 0;
     for (int h = 0; h < 64; h += 16)
-      n = append_kept(strict_threshold_keep_16(up, cur, down, x + h, offset_v), cur, x + h,
-                      offset, xs, scores, n);
+      k |= std::uint64_t{strict_threshold_keep_16(at[i] + h, stride, offset_v)} << h;
+    keep[i] = k;
+  }
+}
+
+int list_survivors(const StepBatch& batch, int offset, Keypoint* out) noexcept {
+  // The steps with a survivor, without a branch per step: on photographs most marked steps
+  // have none (their strengths lose to a neighbour's), in no pattern a predictor follows.
+  int with[StepBatch::kSteps];
+  int steps = 0;
+  for (int i = 0; i < batch.count; ++i) {
+    with[steps] = i;
+    steps += batch.keep[i] != 0;
+  }
+  int n = 0;
+  for (int j = 0; j < steps; ++j) {
+    const int i = with[j];
+    std::uint64_t keep = batch.keep[i];
+    const std::uint8_t* at = batch.at[i];
+    const int x = batch.x[i], y = batch.y[i];
+    // The first two survivors are written whether or not there are as many (an empty mask
+    // writes pixel 63 of the step, and does not count it): a step with survivors mostly has
+    // one or two, and a loop on their number mispredicted its exit. (The top bit makes the
+    // count of trailing zeros defined, and branch-free, for an empty mask.) Two, three and
+    // four written so took the same time in the detector; one, 1.01 of it.
+    for (int k = 0; k < 2; ++k) {
+      const int c = __builtin_ctzll(keep | std::uint64_t{1} << 63);
+      out[n] = Keypoint{x + c, y, at[c] - offset};
+      n += keep != 0;
+      keep &= keep - 1;
+    }
+    for (; keep != 0; keep &= keep - 1) {
+      const int c = __builtin_ctzll(keep);
+      out[n++] = Keypoint{x + c, y, at[c] - offset};
+    }
   }
   return n;
 }
@@ -125,8 +153,8 @@ void mark_nonzero_steps_baseline(const std::uint8_t* row, int count, std::uint64
 
 StrictNms default_strict_nms() noexcept {
   const StrictNms isa = strict_nms();  // chosen once, by the dispatcher
-  if (isa.suppress != nullptr) return isa;
-  return StrictNms{&suppress_strict_steps_baseline, &mark_nonzero_steps_baseline};
+  if (isa.keep != nullptr) return isa;
+  return StrictNms{&keep_strict_steps_baseline, &mark_nonzero_steps_baseline};
 }
 
 int suppress_span(const SuppressRows& rows, const SuppressRule& rule, int x_begin, int x_end,

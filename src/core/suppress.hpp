@@ -6,6 +6,7 @@
 #ifndef FASTCORNER_SRC_CORE_SUPPRESS_HPP
 #define FASTCORNER_SRC_CORE_SUPPRESS_HPP
 
+#include <cstddef>
 #include <cstdint>
 
 #include "../../dispatch/kernels.hpp"
@@ -39,18 +40,37 @@ int suppress_span(const SuppressRows& rows, const SuppressRule& rule, int x_begi
 
 // The default rule (threshold score, strict NMS) and the marks this CPU runs (the
 // dispatcher's choice, else the baseline below), for a caller that looks them up once per
-// frame. The detector runs the rule over the marked steps (dispatch/kernels.hpp) and
+// frame. The detector runs the rule on batches of marked steps (dispatch/kernels.hpp) and
 // suppress_span for every other rule.
 StrictNms default_strict_nms() noexcept;
 
 // The default rule and the marks in baseline code, 16 pixels per step with SSE2 (portable
 // C++ elsewhere): the 128-bit kernels' own, and what runs where no ISA version is chosen.
-// Same contracts as SuppressStepsFn and MarkStepsFn.
-int suppress_strict_steps_baseline(const std::uint8_t* up, const std::uint8_t* cur,
-                                   const std::uint8_t* down, int offset, int x0,
-                                   std::uint64_t steps, std::int32_t* xs,
-                                   std::int32_t* scores) noexcept;
+// Same contracts as KeepStepsFn and MarkStepsFn.
+void keep_strict_steps_baseline(const std::uint8_t* const* at, int count, std::ptrdiff_t stride,
+                                int offset, std::uint64_t* keep) noexcept;
 void mark_nonzero_steps_baseline(const std::uint8_t* row, int count, std::uint64_t* words) noexcept;
+
+// A batch of marked 64-pixel steps for the default rule, in raster order: step i is the
+// pixels (x[i] .. x[i] + 63, y[i]), at at[i] in the strength map; keep[i] is its survivors
+// (KeepStepsFn). Up to kSteps steps; a batch spans rows, so that the loops over it exit once
+// per batch rather than once per row.
+struct StepBatch {
+  enum { kSteps = 64 };
+  // Most keypoints one batch lists: no two horizontal neighbours both survive, so at most 32
+  // per step, and list_survivors writes up to 2 entries past the last.
+  enum { kMostSurvivors = 32 * kSteps + 4 };
+  const std::uint8_t* at[kSteps];
+  int x[kSteps];
+  int y[kSteps];
+  std::uint64_t keep[kSteps];
+  int count = 0;
+};
+
+// The survivors of a batch whose keep[] is filled, in raster order, as keypoints with their
+// threshold scores (strength - offset); returns how many. `out` holds
+// StepBatch::kMostSurvivors.
+int list_survivors(const StepBatch& batch, int offset, Keypoint* out) noexcept;
 
 }  // namespace detail
 }  // namespace fastcorner
