@@ -41,27 +41,21 @@ struct Avx512Ops {
     const __mmask64 dark = _mm512_mask_cmplt_epu8_mask(_mm512_cmplt_epu8_mask(min(a, c), lo), min(b, d), lo);
     return bright | dark;
   }
-  // Stages 2 and 3 on two pieces of 32 lanes, each from its own address: 64-pixel blocks
-  // pass stage 1 far more often than 32-pixel ones, and the second half of each vector
-  // costs one vinserti64x4 on port 5, idle in these stages. (Four pieces of 16 lanes needed
-  // three inserts per vector and gained nothing.)
-  enum { kPieces = 2 };
+  // Stages 2 and 3 on whole 64-pixel blocks. Until the eleventh session they ran on two
+  // pieces of 32 lanes from two places of the row (a vinserti64x4 per vector), which took
+  // 0.98 of the time on the Sapphire Rapids Xeon of the first sessions, where 512-bit
+  // min/max issue on one port; on the AMD EPYC (Zen 5) the project's machine became, where
+  // they issue on four (tools/port_throughput), whole blocks take 0.92 of the pieces'
+  // time (kernel alone; 0.953 for the whole detector, docs/kernels-x86.md). The pieces had
+  // been for the blocks that pass stage 1 for a few lanes of one half: 64-pixel blocks pass
+  // far more often than 32-pixel ones.
+  enum { kPieces = 1 };
   template <class At>
-  static V load_pieces(At at) {
-    const __m256i lo = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(at(0)));
-    const __m256i hi = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(at(1)));
-    // (zero-masked with every lane kept: GCC 12 warns about the plain one's pass-through)
-    return _mm512_maskz_inserti64x4(0xff, _mm512_castsi256_si512(lo), hi, 1);
-  }
+  static V load_pieces(At at) { return load(at(0)); }
   template <class At>
-  static void store_pieces(At at, V v) {
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(at(0)), _mm512_maskz_extracti64x4_epi64(0xf, v, 0));
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(at(1)), _mm512_maskz_extracti64x4_epi64(0xf, v, 1));
-  }
+  static void store_pieces(At at, V v) { store(at(0), v); }
   static std::uint64_t nonzero_lanes(V v) { return _mm512_test_epi8_mask(v, v); }
   // Bit j set iff piece j has a set lane (a non-zero lane).
-  static unsigned lane_piece_bits(std::uint64_t m) {
-    return static_cast<unsigned>((m & 0xffffffffu) != 0) | (static_cast<unsigned>((m >> 32) != 0) << 1);
-  }
+  static unsigned lane_piece_bits(std::uint64_t m) { return m != 0 ? 1u : 0u; }
   static unsigned piece_bits(V v) { return lane_piece_bits(nonzero_lanes(v)); }
 };
