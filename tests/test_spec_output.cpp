@@ -178,10 +178,16 @@ TEST_P(OutputTest, RowBandsConcatenateToTheWholeImage) {
 TEST_P(OutputTest, OneDetectorReusedAcrossSizesGivesFreshResults) {
   fastcorner::Detector reused;
   const Canvas images[] = {noise(130, 90, 7), noise(9, 9, 8), noise(64, 3, 9), noise(33, 120, 10), noise(1, 1, 11)};
+  // Round 1 takes the circles in reverse, so that a frame of the same size also follows one
+  // of a smaller radius: a map column a smaller circle wrote must not leak into a larger
+  // circle's frame (checked to fail when the detector clears its map only when the width
+  // changes).
+  constexpr int kCircleCount = static_cast<int>(sizeof(kCircles) / sizeof(kCircles[0]));
   for (int round = 0; round < 2; ++round)
     for (const Canvas& img : images)
-      for (const Circle& c : kCircles)
+      for (int i = 0; i < kCircleCount; ++i)
         for (Score score : {Score::threshold, Score::sad}) {
+          const Circle& c = kCircles[round == 0 ? i : kCircleCount - 1 - i];
           Options o = options(c.pattern, 30, Comparison::strict, score, Nms::strict);
           o.kernel = kernel();
           std::vector<Keypoint> got;

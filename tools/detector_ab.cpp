@@ -3,6 +3,8 @@
 //
 //   detector_ab OLD.so NEW.so KERNEL PATTERN ITERATIONS IMAGE...     PATTERN: 9_16, 7_12, 5_8
 //
+// FASTCORNER_AB_THREADS=N runs fastcorner's frames on N threads (fc_options.threads; 1).
+//
 // Each build is a shared object made from its libfastcorner.a, loaded with dlopen and driven
 // through the C API (fastcorner.h), so both are in the process at once and alternate
 // iteration by iteration, in both orders: a burst of load on a shared machine slows both
@@ -14,8 +16,8 @@
 //
 // For each photograph at its own size and at 1920x1080 (bench/photographs.cpp): one line
 // "photo size old-ms new-ms new/old [KEYPOINTS DIFFER]", the times the medians and the ratio
-// the median of the per-iteration ratios; then the geometric mean. t = 20, strict NMS, one
-// thread. Exits 1 when the two builds find different numbers of keypoints on a frame.
+// the median of the per-iteration ratios; then the geometric mean. t = 20, strict NMS.
+// Exits 1 when the two builds find different numbers of keypoints on a frame.
 #include <dlfcn.h>
 
 #include <algorithm>
@@ -83,6 +85,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   const int iterations = std::max(4, std::atoi(argv[5]));
+  const char* threads_env = std::getenv("FASTCORNER_AB_THREADS");
+  const int threads = threads_env != nullptr ? std::max(0, std::atoi(threads_env)) : 1;
   std::vector<fastcorner_bench::Frame> frames;
   std::string error;
   if (!fastcorner_bench::load_ab_frames(std::vector<std::string>(argv + 6, argv + argc), frames, error)) {
@@ -111,6 +115,7 @@ int main(int argc, char** argv) {
         fc_options options = b.default_options();
         options.kernel = kernel;
         options.pattern = fc_type;
+        options.threads = threads;
         fc_result result;
         const auto start = std::chrono::steady_clock::now();
         b.detect(b.detector, &image, &options, out.data(), out.size(), &result);
