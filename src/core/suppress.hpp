@@ -1,4 +1,5 @@
-// Non-maximum suppression and keypoint listing for one row of the strength map.
+// Non-maximum suppression and keypoint listing over the strength map: the default rule on
+// batches of marked steps, and every rule over a span of one row.
 //
 // Shared by every kernel, compiled for the baseline. Rows of the map are zero outside the
 // tested pixels (and the map has a zero row above and below), so every function may scan
