@@ -130,8 +130,9 @@ int list_survivors(const StepBatch& batch, int offset, Keypoint* out) noexcept {
     // The first two survivors are written whether or not there are as many (an empty mask
     // writes pixel 63 of the step, and does not count it): a step with survivors mostly has
     // one or two, and a loop on their number mispredicted its exit. (The top bit makes the
-    // count of trailing zeros defined, and branch-free, for an empty mask.) Two, three and
-    // four written so took the same time in the detector; one, 1.01 of it.
+    // count of trailing zeros defined, and branch-free, for an empty mask.) One and three
+    // took the same time as two in the detector (scripts/detector-ab.sh); four, 0.97 to
+    // 1.10 of two's time in a stand-alone test of the rule.
     for (int k = 0; k < 2; ++k) {
       const int c = __builtin_ctzll(keep | std::uint64_t{1} << 63);
       out[n] = Keypoint{x + c, y, at[c] - offset};
