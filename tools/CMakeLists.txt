@@ -27,8 +27,8 @@ target_link_libraries(ring_count PRIVATE fastcorner_tools_common)
 add_executable(tree_speed tree_speed.cpp)
 target_link_libraries(tree_speed PRIVATE fastcorner_tools_common)
 
-# The whole-detector loop scripts/detector-ab.sh links against two revisions (it compiles it
-# itself); built here too so that a change of the API cannot break it unseen.
+# The whole-detector loop for perf (detector_loop.cpp). scripts/detector-ab.sh compiles its
+# own tool, detector_ab.cpp, which needs OpenCV and loads two builds with dlopen.
 if(TARGET fastcorner_imageio)
   add_executable(detector_loop detector_loop.cpp ${PROJECT_SOURCE_DIR}/bench/photographs.cpp)
   target_include_directories(detector_loop PRIVATE ${PROJECT_SOURCE_DIR})

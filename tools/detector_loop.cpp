@@ -1,8 +1,9 @@
 // detector_loop: the whole detector (Detector::detect into a caller's buffer, NMS and output
-// included) in a loop, for scripts/detector-ab.sh, which builds it against two revisions of
-// the library and runs the two binaries alternately. kernel_ab (the kernel alone) cannot see
-// what a kernel does to the code after it: in the seventh session a kernel that returned with
-// dirty upper register halves was faster alone and no faster in the detector.
+// included) in a loop over one frame at a time: a steady load for perf. Not a measure of
+// the harness's speed: a frame timed again and again finds the branch predictor trained on
+// it, which hid most of the NMS's cost until the eleventh session; scripts/detector-ab.sh
+// (tools/detector_ab.cpp) times each frame right after a cv::FAST call instead, as the
+// harness does. (Until then detector-ab.sh ran this loop against two revisions.)
 //
 //   detector_loop KERNEL PATTERN ITERATIONS IMAGE...     PATTERN: 9_16, 7_12 or 5_8
 //
