@@ -28,7 +28,7 @@ build=${FASTCORNER_AB_BUILD:-build-ab}
 pattern=${FASTCORNER_AB_PATTERN:-9_16}
 iterations=${FASTCORNER_AB_ITERATIONS:-800}
 pkg-config --exists opencv4 ||
-  { echo "detector-ab: needs OpenCV (scripts/install-deps.sh bench)" >&2; exit 2; }
+  { echo "detector-ab: needs pkg-config and OpenCV (scripts/install-deps.sh core bench)" >&2; exit 2; }
 configure() {  # SOURCE BUILD: the static library, position-independent for the shared object
   cmake -S "$1" -B "$2" -DCMAKE_BUILD_TYPE=Release -DFASTCORNER_BUILD_TESTS=OFF \
     -DFASTCORNER_BUILD_BENCH=OFF -DFASTCORNER_BUILD_TOOLS=OFF \
