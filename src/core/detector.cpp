@@ -241,8 +241,10 @@ Status run_rows(Workspace& ws, const KernelEntry& kernel, const ImageView& image
       for (int y = s; y < e; ++y) sad_scores_row(job, y, map_row(y), offset == 0 ? 1 : 0, sad_row(y));
     const int ready = e == cls_end ? out_end : std::min(out_end, e - halo);
     if (default_rule) {
-      if (next_out < ready) emit_marked_rows(next_out, ready);
-      next_out = ready > next_out ? ready : next_out;
+      if (next_out < ready) {
+        emit_marked_rows(next_out, ready);
+        next_out = ready;
+      }
     } else {
       for (; next_out < ready; ++next_out) emit_row(next_out);
     }

@@ -5,8 +5,8 @@
 // In a span, the trick is to have no data-dependent branch per corner: non-zero bytes are
 // found eight at a time (a whole zero word, most of the map, costs one test), each one's
 // neighbours are reduced with max and compared once, and the survivor is appended
-// unconditionally with the count advanced by the comparison's result. A short-circuit chain of eight compares
-// mispredicts on real images; this does not.
+// unconditionally with the count advanced by the comparison's result. A short-circuit
+// chain of eight compares mispredicts on real images; this does not.
 #include "suppress.hpp"
 
 #include "../../dispatch/kernels.hpp"
@@ -75,7 +75,6 @@ inline unsigned strict_threshold_keep_16(const std::uint8_t* at, std::ptrdiff_t 
   return keep;
 }
 #endif
-
 
 // Are the 64 bytes at p all zero? Most of the map is, so this is the hot loop of the scan.
 inline bool stretch_is_zero(const std::uint8_t* p) {
