@@ -52,12 +52,22 @@ MEASURE(add_chain, "arch=x86-64", "mov $1, %%rdx\n" EIGHT("add %%rdx, %%rax\n"),
 MEASURE(max_ymm, AVX2, EIGHT("vpmaxub %%ymm9, %%ymm8, %%ymm1\n"), "xmm1")
 MEASURE(subs_ymm, AVX2, EIGHT("vpsubusb %%ymm9, %%ymm8, %%ymm1\n"), "xmm1")
 MEASURE(alignr_ymm, AVX2, EIGHT("vpalignr $3, %%ymm9, %%ymm8, %%ymm1\n"), "xmm1")
+MEASURE(adds_ymm, AVX2, EIGHT("vpaddusb %%ymm9, %%ymm8, %%ymm1\n"), "xmm1")
+MEASURE(addb_ymm, AVX2, EIGHT("vpaddb %%ymm9, %%ymm8, %%ymm1\n"), "xmm1")
+MEASURE(cmpeq_ymm, AVX2, EIGHT("vpcmpeqb %%ymm9, %%ymm8, %%ymm1\n"), "xmm1")
+MEASURE(ptest_ymm, AVX2, EIGHT("vptest %%ymm9, %%ymm8\n"), "cc")
+MEASURE(movemask_ymm, AVX2, EIGHT("vpmovmskb %%ymm9, %%eax\n"), "eax")
 MEASURE(load_ymm, AVX2, EIGHT("vmovdqu 3(%1), %%ymm1\n"), "xmm1")
 MEASURE(load_ymm_split, AVX2, EIGHT("vmovdqu 35(%1), %%ymm1\n"), "xmm1")
 MEASURE(max_zmm, AVX512, EIGHT("vpmaxub %%zmm9, %%zmm8, %%zmm1\n"), "xmm1")
 MEASURE(subs_zmm, AVX512, EIGHT("vpsubusb %%zmm9, %%zmm8, %%zmm1\n"), "xmm1")
+MEASURE(adds_zmm, AVX512, EIGHT("vpaddusb %%zmm9, %%zmm8, %%zmm1\n"), "xmm1")
+MEASURE(addb_zmm, AVX512, EIGHT("vpaddb %%zmm9, %%zmm8, %%zmm1\n"), "xmm1")
 MEASURE(xor_zmm, AVX512, EIGHT("vpxord %%zmm9, %%zmm8, %%zmm1\n"), "xmm1")
 MEASURE(cmp_zmm, AVX512, EIGHT("vpcmpub $6, %%zmm9, %%zmm8, %%k1\n"), "k1")
+MEASURE(testm_zmm, AVX512, EIGHT("vptestmb %%zmm9, %%zmm8, %%k1\n"), "k1")
+MEASURE(kmov_zmm, AVX512, EIGHT("kmovq %%k1, %%rax\n"), "rax")
+MEASURE(kortest_zmm, AVX512, EIGHT("kortestq %%k1, %%k2\n"), "cc")
 MEASURE(alignr_zmm, AVX512, EIGHT("vpalignr $3, %%zmm9, %%zmm8, %%zmm1\n"), "xmm1")
 MEASURE(permb_zmm, AVX512, EIGHT("vpermb %%zmm9, %%zmm8, %%zmm1\n"), "xmm1")
 MEASURE(permt2b_zmm, AVX512,  // the table is the destination: eight of them
@@ -94,6 +104,11 @@ int main() {
   row("vpmaxub ymm", "AVX2 byte min/max", max_ymm(), cycle);
   row("vpsubusb ymm", "AVX2 saturating subtract", subs_ymm(), cycle);
   row("vpalignr ymm", "AVX2 byte shift (a shuffle)", alignr_ymm(), cycle);
+  row("vpaddusb ymm", "AVX2 saturating add", adds_ymm(), cycle);
+  row("vpaddb ymm", "AVX2 wrapping add", addb_ymm(), cycle);
+  row("vpcmpeqb ymm", "AVX2 byte compare", cmpeq_ymm(), cycle);
+  row("vptest ymm", "AVX2 any-bit test", ptest_ymm(), cycle);
+  row("vpmovmskb ymm", "AVX2 byte mask to a register", movemask_ymm(), cycle);
   row("vmovdqu ymm load, inside a cache line", "a 32-byte load", load_ymm(), cycle);
   row("vmovdqu ymm load, across cache lines", "a split 32-byte load", load_ymm_split(), cycle);
   if (!(__builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vbmi") &&
@@ -103,8 +118,13 @@ int main() {
   }
   row("vpmaxub zmm", "512-bit byte min/max", max_zmm(), cycle);
   row("vpsubusb zmm", "512-bit saturating subtract", subs_zmm(), cycle);
+  row("vpaddusb zmm", "512-bit saturating add", adds_zmm(), cycle);
+  row("vpaddb zmm", "512-bit wrapping add", addb_zmm(), cycle);
   row("vpxord zmm", "512-bit logic (XOR, OR)", xor_zmm(), cycle);
   row("vpcmpub zmm -> k", "compare into a mask", cmp_zmm(), cycle);
+  row("vptestmb zmm -> k", "any-bit test into a mask", testm_zmm(), cycle);
+  row("kmovq k -> r64", "a mask to a register", kmov_zmm(), cycle);
+  row("kortestq", "any bit of two masks", kortest_zmm(), cycle);
   row("vpalignr zmm", "512-bit byte shift", alignr_zmm(), cycle);
   row("vpermb zmm", "byte permute (VBMI)", permb_zmm(), cycle);
   row("vpermt2b zmm", "two-table byte permute", permt2b_zmm(), cycle);

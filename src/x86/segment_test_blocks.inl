@@ -40,41 +40,91 @@ struct RowWindow {
   }
 };
 
+// v, from here on held in a register. Where a loaded vector has two uses (a pair's max and
+// min in stage 2), GCC folds the load into both, and stage 2, which loads bound, then
+// loaded 25 vectors per block instead of 17.
+template <class V>
+__attribute__((always_inline)) inline V in_register(V v) {
+  __asm__("" : "+v"(v));
+  return v;
+}
+
 // The best dark arc: min over the N arcs of n contiguous ring pixels of the max of x along
 // the arc (the one reduction: bright lanes come to it inverted, strength_in_own_polarity).
 // Every arc of odd length L + 1 contains an arc of even length L that starts at an even
 // index; even arcs of length L + 2 are that plus the next pair, or that plus both
 // neighbours. So only N/2 runs of each even length are formed.
-template <int N, int n>
-__attribute__((always_inline)) inline typename O::V best_dark_arc(const typename O::V* x) {
+//
+// The order is chosen for AVX2's sixteen registers. Each ring value has two uses: its pair
+// m2[k/2] and one extension e[i] (x[2i-1] with x[2i+L]). Phase 1 walks the ring along
+// those uses (ArcWalk), so that a value is loaded just before its first use and dead after
+// its second; phase 2 forms the runs in arc order, each m4 just before the first arc that
+// needs it. Done all at once (sixteen values, then every pair, then every four), stage 3
+// spilled a dozen vectors per block.
+template <int N, int L>
+struct ArcWalk {
+  int even[N / 2];        // step s starts at the even ring index even[s]
+  bool opens[N / 2];      // ... which the walk has not reached before: it is loaded there
+  bool closes[N / 2];     // step s's extension ends where its cycle began
+  constexpr ArcWalk() : even{}, opens{}, closes{} {
+    bool seen[N / 2] = {};
+    int k = 0, first = 0;
+    for (int s = 0; s < N / 2; ++s) {
+      if (seen[k / 2]) {
+        k = 0;
+        while (seen[k / 2]) k += 2;
+      }
+      opens[s] = s == 0 || k != (even[s - 1] + 2 + L) % N;
+      if (opens[s]) first = k;
+      even[s] = k;
+      seen[k / 2] = true;
+      k = (k + 2 + L) % N;
+      closes[s] = k == first;
+    }
+  }
+};
+
+template <int N, int n, class X>
+__attribute__((always_inline)) inline typename O::V best_dark_arc(X x) {
   using V = typename O::V;
   constexpr int H = N / 2;
   constexpr int L = (n % 2 != 0) ? n - 1 : n - 2;  // even run length at even starts
   static_assert(L >= 4 && L <= 10 && L % 2 == 0, "pattern outside 5_8 .. 12_16");
-  V m2[H], m4[H], run[H];
-  for (int i = 0; i < H; ++i) m2[i] = O::max(x[2 * i], x[2 * i + 1]);
-  for (int i = 0; i < H; ++i) m4[i] = O::max(m2[i], m2[(i + 1) % H]);
-  if (L == 4) {
-    for (int i = 0; i < H; ++i) run[i] = m4[i];
-  } else if (L == 6) {
-    for (int i = 0; i < H; ++i) run[i] = O::max(m4[i], m2[(i + 2) % H]);
-  } else {
-    for (int i = 0; i < H; ++i) run[i] = O::max(m4[i], m4[(i + 2) % H]);  // eights
-    if (L == 10)
-      for (int i = 0; i < H; ++i) run[i] = O::max(run[i], m2[(i + 4) % H]);
+  constexpr ArcWalk<N, L> walk;
+  // Phase 1: m2[j] = max(x[2j], x[2j+1]); e[i] pairs the ends that extend run i, x[2i-1]
+  // before it and x[2i+L] after it (their min for odd n; for even n their max, then the
+  // next pair).
+  V m2[H], e[H];
+  V cur = x(0), first = cur;
+#pragma GCC unroll 8
+  for (int s = 0; s < H; ++s) {
+    const int k = walk.even[s];
+    if (walk.opens[s] && s != 0) first = cur = x(k);
+    const V odd = in_register(x(k + 1));
+    m2[k / 2] = O::max(cur, odd);
+    const V next = walk.closes[s] ? first : in_register(x((k + 2 + L) % N));
+    e[(k / 2 + 1) % H] = n % 2 != 0 ? O::min(odd, next) : O::max(odd, next);
+    cur = next;
   }
-  V best = run[0];
+  // Phase 2, arc by arc: run i is max(m2[i .. i + L/2 - 1]).
+  V m4[H];
+  auto four = [&](int j) __attribute__((always_inline)) { m4[j] = O::max(m2[j], m2[(j + 1) % H]); };
+  four(0);
+  if (L >= 8) four(1);
+  V best = O::zero();
+#pragma GCC unroll 8
   for (int i = 0; i < H; ++i) {
-    const V before = x[(2 * i + N - 1) % N];  // extends the run to the left
-    const V after = x[(2 * i + L) % N];       // extends it to the right
-    V ext;
-    if (n % 2 != 0) {
-      ext = O::min(before, after);  // arcs 2i-1 .. 2i+L-1 and 2i .. 2i+L
-    } else {
-      // arcs 2i .. 2i+L+1 (the next pair) and 2i-1 .. 2i+L (both neighbours)
-      ext = O::min(m2[(i + L / 2) % H], O::max(before, after));
-    }
-    const V arc = O::max(run[i], ext);
+    if (L >= 8 && i + 2 < H) four(i + 2);
+    else if (L < 8 && i + 1 < H) four(i + 1);
+    V run;
+    if (L == 4) run = m4[i];
+    else if (L == 6) run = O::max(m4[i], m2[(i + 2) % H]);
+    else if (L == 8) run = O::max(m4[i], m4[(i + 2) % H]);
+    else run = O::max(O::max(m4[i], m4[(i + 2) % H]), m2[(i + 4) % H]);
+    // odd n: arcs 2i-1 .. 2i+L-1 and 2i .. 2i+L; even n: arcs 2i .. 2i+L+1 (the next pair)
+    // and 2i-1 .. 2i+L (both neighbours)
+    const V ext = n % 2 != 0 ? e[i] : O::min(m2[(i + L / 2) % H], e[i]);
+    const V arc = O::max(run, ext);
     best = i == 0 ? arc : O::min(best, arc);
   }
   return best;
@@ -269,10 +319,11 @@ __attribute__((always_inline)) inline void opposite_pairs_candidates(const RowWi
   const V p = load_centre<N>(w, at);
   V ring[N];
   load_ring_all<N>(w, at, ring, std::make_integer_sequence<int, N>());
-  V min_p = O::max(ring[0], ring[H]), max_q = O::min(ring[0], ring[H]);
-  for (int k = 1; k < H; ++k) {
-    min_p = O::min(min_p, O::max(ring[k], ring[k + H]));
-    max_q = O::max(max_q, O::min(ring[k], ring[k + H]));
+  V min_p, max_q;
+  for (int k = 0; k < H; ++k) {
+    const V near = in_register(ring[k]), far = in_register(ring[k + H]);
+    min_p = k == 0 ? O::max(near, far) : O::min(min_p, O::max(near, far));
+    max_q = k == 0 ? O::min(near, far) : O::max(max_q, O::min(near, far));
   }
   bright = O::subs(O::min(min_p, max_q), O::adds(p, tv));  // non-zero: may be bright
   dark = O::subs(O::subs(p, tv), O::max(min_p, max_q));    // non-zero: may be dark
@@ -291,9 +342,11 @@ __attribute__((always_inline)) inline typename O::V strength_in_own_polarity(typ
                                                                              typename O::V not_dark,
                                                                              typename O::V tv) {
   using V = typename O::V;
-  V x[N];
-  for (int k = 0; k < N; ++k) x[k] = O::bit_xor(ring[k], not_dark);
-  const V m = O::subs(O::subs(O::bit_xor(p, not_dark), tv), best_dark_arc<N, n>(x));
+  const V own = O::subs(O::bit_xor(p, not_dark), tv);
+  const V best = best_dark_arc<N, n>([&](int k) __attribute__((always_inline)) {
+    return O::bit_xor(ring[k], not_dark);
+  });
+  const V m = O::subs(own, best);
   return O::keep_nonzero(m, O::adds(m, tv));
 }
 
