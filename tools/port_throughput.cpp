@@ -52,6 +52,8 @@ MEASURE(add_chain, "arch=x86-64", "mov $1, %%rdx\n" EIGHT("add %%rdx, %%rax\n"),
 MEASURE(max_ymm, AVX2, EIGHT("vpmaxub %%ymm9, %%ymm8, %%ymm1\n"), "xmm1")
 MEASURE(subs_ymm, AVX2, EIGHT("vpsubusb %%ymm9, %%ymm8, %%ymm1\n"), "xmm1")
 MEASURE(alignr_ymm, AVX2, EIGHT("vpalignr $3, %%ymm9, %%ymm8, %%ymm1\n"), "xmm1")
+MEASURE(perm2i128_ymm, AVX2, EIGHT("vperm2i128 $0x21, %%ymm9, %%ymm8, %%ymm1\n"), "xmm1")
+MEASURE(store_ymm, AVX2, EIGHT("vmovdqu %%ymm9, 64(%1)\n"), "memory")
 MEASURE(adds_ymm, AVX2, EIGHT("vpaddusb %%ymm9, %%ymm8, %%ymm1\n"), "xmm1")
 MEASURE(addb_ymm, AVX2, EIGHT("vpaddb %%ymm9, %%ymm8, %%ymm1\n"), "xmm1")
 MEASURE(cmpeq_ymm, AVX2, EIGHT("vpcmpeqb %%ymm9, %%ymm8, %%ymm1\n"), "xmm1")
@@ -104,6 +106,8 @@ int main() {
   row("vpmaxub ymm", "AVX2 byte min/max", max_ymm(), cycle);
   row("vpsubusb ymm", "AVX2 saturating subtract", subs_ymm(), cycle);
   row("vpalignr ymm", "AVX2 byte shift (a shuffle)", alignr_ymm(), cycle);
+  row("vperm2i128 ymm", "AVX2 lane-crossing shuffle", perm2i128_ymm(), cycle);
+  row("vmovdqu ymm store", "a 32-byte store", store_ymm(), cycle);
   row("vpaddusb ymm", "AVX2 saturating add", adds_ymm(), cycle);
   row("vpaddb ymm", "AVX2 wrapping add", addb_ymm(), cycle);
   row("vpcmpeqb ymm", "AVX2 byte compare", cmpeq_ymm(), cycle);

@@ -260,6 +260,8 @@ __attribute__((always_inline)) inline typename O::V cardinal_keys(typename O::V 
                                                                   typename O::V d,
                                                                   typename O::V tv) {
   using V = typename O::V;
+  a = in_register(a);  // each has two uses, a max and a min: loaded once
+  c = in_register(c);
   V bright_key, dark_key;  // the test passes for a lane iff key > p + t (key < p - t)
   if (n >= 3 * (N / 4)) {
     bright_key = O::max(O::min(O::min(a, c), O::max(b, d)), O::min(O::min(b, d), O::max(a, c)));
