@@ -33,13 +33,14 @@ struct Avx512Ops {
     return _mm512_alignr_epi8(at, _mm512_maskz_alignr_epi64(0xff, at, before, 6), dx < 0 ? 16 + dx : 1);
   }
   enum { kMaskCompares = 1 };
-  // "One of each opposite pair brighter (darker)" straight into masks: the compares issue on
-  // port 5 and leave port 0, the only one for 512-bit min/max, four operations fewer.
-  static std::uint64_t one_of_each_pair_lanes(V p, V a, V b, V c, V d, V tv) {
-    const V hi = adds(p, tv), lo = subs(p, tv);
-    const __mmask64 bright = _mm512_mask_cmpgt_epu8_mask(_mm512_cmpgt_epu8_mask(max(a, c), hi), max(b, d), hi);
-    const __mmask64 dark = _mm512_mask_cmplt_epu8_mask(_mm512_cmplt_epu8_mask(min(a, c), lo), min(b, d), lo);
-    return bright | dark;
+  // Stage 1's last step straight into masks: the lanes whose bright key is above p + t or
+  // whose dark key is below p - t, one compare each. (Until the twelfth session 9_16 went
+  // through two compares per polarity, the second masked by the first, to leave the one
+  // 512-bit min/max port of the Xeon; on the Zen 5 min/max issue on four ports and compares
+  // into masks on two, and the two compares fewer took avx512 0.967 and avx512-vbmi2 0.974
+  // of the kernel's time.)
+  static std::uint64_t lanes_beyond(V bright_key, V dark_key, V p, V tv) {
+    return _mm512_cmpgt_epu8_mask(bright_key, adds(p, tv)) | _mm512_cmplt_epu8_mask(dark_key, subs(p, tv));
   }
   // Stages 2 and 3 on whole 64-pixel blocks. Until the eleventh session they ran on two
   // pieces of 32 lanes from two places of the row (a vinserti64x4 per vector), which took

@@ -255,14 +255,12 @@ __attribute__((always_inline)) inline void for_each_cardinal_block(const RowWind
 // second smallest of the four > p + t. Non-zero in the lanes that may be a corner of either
 // polarity.
 template <int N, int n>
-__attribute__((always_inline)) inline typename O::V cardinal_keys(typename O::V p, typename O::V a,
-                                                                  typename O::V b, typename O::V c,
-                                                                  typename O::V d,
-                                                                  typename O::V tv) {
-  using V = typename O::V;
+__attribute__((always_inline)) inline void cardinal_key_pair(typename O::V a, typename O::V b,
+                                                             typename O::V c, typename O::V d,
+                                                             typename O::V& bright_key,
+                                                             typename O::V& dark_key) {
   a = in_register(a);  // each has two uses, a max and a min: loaded once
   c = in_register(c);
-  V bright_key, dark_key;  // the test passes for a lane iff key > p + t (key < p - t)
   if (n >= 3 * (N / 4)) {
     bright_key = O::max(O::min(O::min(a, c), O::max(b, d)), O::min(O::min(b, d), O::max(a, c)));
     dark_key = O::min(O::max(O::max(a, c), O::min(b, d)), O::max(O::max(b, d), O::min(a, c)));
@@ -270,21 +268,29 @@ __attribute__((always_inline)) inline typename O::V cardinal_keys(typename O::V 
     bright_key = O::min(O::max(a, c), O::max(b, d));
     dark_key = O::max(O::min(a, c), O::min(b, d));
   }
+}
+template <int N, int n>
+__attribute__((always_inline)) inline typename O::V cardinal_keys(typename O::V p, typename O::V a,
+                                                                  typename O::V b, typename O::V c,
+                                                                  typename O::V d,
+                                                                  typename O::V tv) {
+  typename O::V bright_key, dark_key;  // the test passes for a lane iff key > p + t (key < p - t)
+  cardinal_key_pair<N, n>(a, b, c, d, bright_key, dark_key);
   // An OR, not a max: only "non-zero" matters, and logic issues on more ports than max.
   return O::bit_or(O::subs(bright_key, O::adds(p, tv)), O::subs(O::subs(p, tv), dark_key));
 }
 // Stage 1 as a mask of candidate lanes, in the kernels with mask registers
-// (O::kMaskCompares): for 9_16, 7_12 and 5_8 the last compares go straight into masks
-// (O::one_of_each_pair_lanes), on port 5 instead of port 0, the only one for 512-bit
-// min/max. (Ops is O, as a template parameter so that the kernels without masks need not
-// spell those operations.)
+// (O::kMaskCompares): the keys' last test is a compare into a mask per polarity
+// (O::lanes_beyond). (Ops is O, as a template parameter so that the kernels without masks
+// need not spell those operations.)
 template <int N, int n, class Ops = O>
 __attribute__((always_inline)) inline std::uint64_t cardinal_lanes(typename O::V p, typename O::V a,
                                                                    typename O::V b, typename O::V c,
                                                                    typename O::V d,
                                                                    typename O::V tv) {
-  if (n >= 3 * (N / 4)) return Ops::nonzero_lanes(cardinal_keys<N, n>(p, a, b, c, d, tv));
-  return Ops::one_of_each_pair_lanes(p, a, b, c, d, tv);
+  typename O::V bright_key, dark_key;
+  cardinal_key_pair<N, n>(a, b, c, d, bright_key, dark_key);
+  return Ops::lanes_beyond(bright_key, dark_key, p, tv);
 }
 // Stage 1 as piece bits (bit j: piece j of the block holds a candidate lane).
 template <int N, int n, class Ops = O>
