@@ -19,6 +19,7 @@ struct Avx512Ops {
   static V bit_or(V a, V b) { return _mm512_or_si512(a, b); }
   static V bit_xor(V a, V b) { return _mm512_xor_si512(a, b); }
   static V zero_lanes(V v) { return _mm512_movm_epi8(_mm512_testn_epi8_mask(v, v)); }  // 0xff where 0
+  static V at_least(V a, V b) { return _mm512_movm_epi8(_mm512_cmpge_epu8_mask(a, b)); }  // 0xff where a >= b
   static bool any(V v) { return _mm512_test_epi8_mask(v, v) != 0; }
   static V keep_nonzero(V m, V v) { return _mm512_maskz_mov_epi8(_mm512_test_epi8_mask(m, m), v); }
   enum { kShiftedRows = 1 };  // stage 1 beside the centre from aligned vectors

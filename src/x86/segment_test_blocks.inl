@@ -599,7 +599,7 @@ __attribute__((noinline)) void test_chunk(CompactChunk<N>& c, typename O::V tv) 
     const V p = line[N];
     V min_p = O::max(line[0], line[H]);
     for (int k = 1; k < H; ++k) min_p = O::min(min_p, O::max(line[k], line[k + H]));
-    return strength_in_own_polarity<N, n>(p, line, O::zero_lanes(O::subs(O::subs(p, tv), min_p)), tv);
+    return strength_in_own_polarity<N, n>(p, line, O::at_least(min_p, O::subs(p, tv)), tv);
   };
   V line[N + 1];
 #pragma GCC unroll 17
