@@ -43,6 +43,13 @@ struct Avx512Ops {
   static std::uint64_t lanes_beyond(V bright_key, V dark_key, V p, V tv) {
     return _mm512_cmpgt_epu8_mask(bright_key, adds(p, tv)) | _mm512_cmplt_epu8_mask(dark_key, subs(p, tv));
   }
+  // Stage 2's last step the same way: 1 iff some lane's bright key is above p + t or its
+  // dark key below p - t; not_dark is 0xff in the lanes that are not dark candidates.
+  static unsigned either_beyond(V bright_key, V dark_key, V p, V tv, V& not_dark) {
+    const __mmask64 dark = _mm512_cmplt_epu8_mask(dark_key, subs(p, tv));
+    not_dark = _mm512_movm_epi8(_knot_mask64(dark));
+    return (_mm512_cmpgt_epu8_mask(bright_key, adds(p, tv)) | dark) != 0 ? 1u : 0u;
+  }
   // Stages 2 and 3 on whole 64-pixel blocks. Until the eleventh session they ran on two
   // pieces of 32 lanes from two places of the row (a vinserti64x4 per vector), which took
   // 0.98 of the time on the Sapphire Rapids Xeon of the first sessions, where 512-bit

@@ -316,12 +316,11 @@ __attribute__((always_inline)) inline unsigned cardinal_pieces(const RowWindow<N
 // min over k of max(x_k, x_k+N/2) > p + t (each pair has a bright pixel) and max over k of
 // min(x_k, x_k+N/2) > p + t (some pair is all bright); dark is the dual. The two reductions
 // serve both polarities: bright needs min(minP, maxQ) > p + t, dark max(minP, maxQ) < p - t.
-template <int N, int n, class At>
-__attribute__((always_inline)) inline void opposite_pairs_candidates(const RowWindow<N>& w,
-                                                                     const At& at,
-                                                                     typename O::V tv,
-                                                                     typename O::V& bright,
-                                                                     typename O::V& dark) {
+template <int N, int n, class At, class Ops = O>
+__attribute__((always_inline)) inline unsigned opposite_pairs_candidates(const RowWindow<N>& w,
+                                                                         const At& at,
+                                                                         typename O::V tv,
+                                                                         typename O::V& not_dark) {
   using V = typename O::V;
   constexpr int H = N / 2;
   const V p = load_centre<N>(w, at);
@@ -333,8 +332,13 @@ __attribute__((always_inline)) inline void opposite_pairs_candidates(const RowWi
     min_p = k == 0 ? O::max(near, far) : O::min(min_p, O::max(near, far));
     max_q = k == 0 ? O::min(near, far) : O::max(max_q, O::min(near, far));
   }
-  bright = O::subs(O::min(min_p, max_q), O::adds(p, tv));  // non-zero: may be bright
-  dark = O::subs(O::subs(p, tv), O::max(min_p, max_q));    // non-zero: may be dark
+  // may be bright: min(minP, maxQ) > p + t; may be dark: max(minP, maxQ) < p - t
+  if constexpr (Ops::kMaskCompares)
+    return Ops::either_beyond(O::min(min_p, max_q), O::max(min_p, max_q), p, tv, not_dark);
+  const V bright = O::subs(O::min(min_p, max_q), O::adds(p, tv));
+  const V dark = O::subs(O::subs(p, tv), O::max(min_p, max_q));
+  not_dark = O::zero_lanes(dark);
+  return O::piece_bits(O::bit_or(bright, dark));
 }
 
 // The exact strength of lanes each tested in one polarity, from the centre p and the ring
@@ -452,10 +456,9 @@ __attribute__((always_inline)) inline void run_stage_lists(const RowWindow<N>& w
     int strong = 0;
     for (int i = 0; i < candidates; i += P) {
       const Pieces<P> s = step(candidate_at, i, candidates);
-      V b, d;
-      opposite_pairs_candidates<N, n>(w, s, tv, b, d);
+      V polarity;
       const unsigned valid = (candidates - i >= P) ? (1u << P) - 1u : (1u << (candidates - i)) - 1u;
-      const unsigned either = O::piece_bits(O::bit_or(b, d)) & valid;
+      const unsigned either = opposite_pairs_candidates<N, n>(w, s, tv, polarity) & valid;
       int entry[P];
       for (int j = 0; j < P; ++j) {
         entry[j] = strong;
@@ -464,7 +467,7 @@ __attribute__((always_inline)) inline void run_stage_lists(const RowWindow<N>& w
       }
       // in order of j, so a piece not listed is overwritten by the next one at its entry
       O::store_pieces([&](int j) __attribute__((always_inline)) { return not_dark + S * entry[j]; },
-                      O::zero_lanes(d));
+                      polarity);
     }
     MarkWriter marker;
     for (int i = 0; i < strong; i += P) {
