@@ -21,6 +21,7 @@ struct O {
   static V zero() { return _mm256_setzero_si256(); }
   static V set1(int v) { return _mm256_set1_epi8(static_cast<char>(v)); }
   static V adds(V a, V b) { return _mm256_adds_epu8(a, b); }
+  static V sub(V a, V b) { return _mm256_sub_epi8(a, b); }  // wrapping
   static V subs(V a, V b) { return _mm256_subs_epu8(a, b); }
   static V min(V a, V b) { return _mm256_min_epu8(a, b); }
   static V max(V a, V b) { return _mm256_max_epu8(a, b); }

@@ -13,6 +13,7 @@ struct Avx512Ops {
   static V zero() { return _mm512_setzero_si512(); }
   static V set1(int v) { return _mm512_set1_epi8(static_cast<char>(v)); }
   static V adds(V a, V b) { return _mm512_adds_epu8(a, b); }
+  static V sub(V a, V b) { return _mm512_sub_epi8(a, b); }  // wrapping
   static V subs(V a, V b) { return _mm512_subs_epu8(a, b); }
   static V min(V a, V b) { return _mm512_min_epu8(a, b); }
   static V max(V a, V b) { return _mm512_max_epu8(a, b); }
@@ -49,6 +50,10 @@ struct Avx512Ops {
     const __mmask64 dark = _mm512_cmplt_epu8_mask(dark_key, subs(p, tv));
     not_dark = _mm512_movm_epi8(_knot_mask64(dark));
     return (_mm512_cmpgt_epu8_mask(bright_key, adds(p, tv)) | dark) != 0 ? 1u : 0u;
+  }
+  // Stage 3's strengths: p - best where sat(p - t) > best (the corners), else 0.
+  static V corner_strength(V own, V p, V best) {
+    return _mm512_maskz_sub_epi8(_mm512_cmpgt_epu8_mask(own, best), p, best);
   }
   // Stages 2 and 3 on whole 64-pixel blocks. Until the eleventh session they ran on two
   // pieces of 32 lanes from two places of the row (a vinserti64x4 per vector), which took

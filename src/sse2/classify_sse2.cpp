@@ -26,6 +26,7 @@ struct O {
   static V zero() { return _mm_setzero_si128(); }
   static V set1(int v) { return _mm_set1_epi8(static_cast<char>(v)); }
   static V adds(V a, V b) { return _mm_adds_epu8(a, b); }
+  static V sub(V a, V b) { return _mm_sub_epi8(a, b); }  // wrapping
   static V subs(V a, V b) { return _mm_subs_epu8(a, b); }
   static V min(V a, V b) { return _mm_min_epu8(a, b); }
   static V max(V a, V b) { return _mm_max_epu8(a, b); }

@@ -348,18 +348,22 @@ __attribute__((always_inline)) inline unsigned opposite_pairs_candidates(const R
 // their bright strength. max(0, M - t) is subs(p - t, best dark arc), non-zero exactly for
 // corners (SPEC section 3), whose strength is then m + t. The inversions are XORs, which
 // issue beside the min/max (port 5 for AVX2, ports 0 and 5 at 512 bits).
-template <int N, int n>
+// A corner's strength M = m + t is p - best, exact in wrapping arithmetic there (p > best
+// + t), so no saturating add forms it; with mask registers the corners are one compare,
+// own > best, and the strength a zero-masked subtract (Ops::corner_strength).
+template <int N, int n, class Ops = O>
 __attribute__((always_inline)) inline typename O::V strength_in_own_polarity(typename O::V p,
                                                                              const typename O::V* ring,
                                                                              typename O::V not_dark,
                                                                              typename O::V tv) {
   using V = typename O::V;
-  const V own = O::subs(O::bit_xor(p, not_dark), tv);
+  const V own_p = O::bit_xor(p, not_dark);
+  const V own = O::subs(own_p, tv);
   const V best = best_dark_arc<N, n>([&](int k) __attribute__((always_inline)) {
     return O::bit_xor(ring[k], not_dark);
   });
-  const V m = O::subs(own, best);
-  return O::keep_nonzero(m, O::adds(m, tv));
+  if constexpr (Ops::kMaskCompares) return Ops::corner_strength(own, own_p, best);
+  return O::keep_nonzero(O::subs(own, best), O::sub(own_p, best));
 }
 
 // Stage 3, the exact strength of the W pixels starting at x, each lane in the one polarity
