@@ -29,6 +29,8 @@ unsigned long long read_xcr0() {
 CpuFeatures detect() {
   CpuFeatures f;
   unsigned int eax, ebx, ecx, edx;
+  if (!__get_cpuid(0, &eax, &ebx, &ecx, &edx)) return f;
+  f.amd = ebx == 0x68747541 && edx == 0x69746e65 && ecx == 0x444d4163;  // "Auth" "enti" "cAMD"
   if (!__get_cpuid(1, &eax, &ebx, &ecx, &edx)) return f;
   f.sse2 = (edx >> 26) & 1;
   f.ssse3 = (ecx >> 9) & 1;

@@ -19,6 +19,7 @@ struct CpuFeatures {
   bool avx512dq = false;    // with avx512bw
   bool avx512vl = false;    // with avx512bw
   bool neon = false;        // aarch64: always; armv7: HWCAP_NEON
+  bool amd = false;         // CPUID vendor "AuthenticAMD": decides the priority of the 512-bit kernels
 };
 
 // Detected on first call (thread-safe), then cached.

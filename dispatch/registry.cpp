@@ -195,6 +195,14 @@ const KernelEntry kRegistry[] = {
 constexpr std::size_t kRegistrySize = sizeof(kRegistry) / sizeof(kRegistry[0]);
 
 const KernelEntry* best_usable() {
+  // On AMD CPUs with AVX-512 avx512 comes first: on the Zen 5 this project measures, 512-bit
+  // byte min/max issue on four ports and a byte compress or expand takes about seven cycles,
+  // and avx512 measured 1.16 of avx2's speed against avx512-vbmi2's 1.04 (9_16; ahead on 7_12
+  // and 5_8 too; docs/kernels-x86.md, twelfth session). The table's order is the Xeon's.
+  if (cpu_features().amd) {
+    const KernelEntry* k = find_kernel("avx512");
+    if (k != nullptr && k->auto_eligible && usable(*k)) return k;
+  }
   for (const KernelEntry& k : kRegistry)
     if (k.auto_eligible && usable(k)) return &k;
   return nullptr;  // unreachable: scalar is always usable

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 
+#include "dispatch/cpu_features.hpp"
 #include "dispatch/registry.hpp"
 #include "spec/spec_support.hpp"
 
@@ -19,8 +20,13 @@ namespace {
 using namespace spec;
 using fastcorner::detail::KernelEntry;
 
-// What auto must pick when nothing (usable) is forced: the first usable auto-eligible entry.
+// What auto must pick when nothing (usable) is forced: on an AMD CPU avx512 when it is
+// usable (the Zen 5 measurement, dispatch/registry.cpp), else the first usable auto-eligible
+// entry.
 const KernelEntry* best_auto_kernel() {
+  const KernelEntry* avx512 = fastcorner::detail::find_kernel("avx512");
+  if (fastcorner::detail::cpu_features().amd && avx512 != nullptr && fastcorner::detail::usable(*avx512))
+    return avx512;
   for (std::size_t i = 0; i < fastcorner::detail::registry_size(); ++i) {
     const KernelEntry& k = fastcorner::detail::registry_entry(i);
     if (k.auto_eligible && fastcorner::detail::usable(k)) return &k;
