@@ -54,31 +54,95 @@ HWY_INLINE bool any_nonzero(V v) {
   return !hn::AllTrue(du8, hn::Eq(v, hn::Zero(du8)));
 }
 
+// v, from here on held in a register. Where a loaded vector has two uses (a pair's max and
+// min in stage 2), GCC folds the load into both: 25 loads per block instead of 17 (as in
+// src/x86/segment_test_blocks.inl). The empty asm names the vector registers of the x86
+// targets ("v") and NEON ("w"); on any other target (EMU128 and SCALAR hold arrays) v is
+// returned as it is.
+HWY_INLINE V in_register(V v) {
+#if HWY_ARCH_X86 && HWY_TARGET != HWY_EMU128 && HWY_TARGET != HWY_SCALAR
+  __asm__("" : "+v"(v.raw));
+#elif HWY_ARCH_ARM && HWY_TARGET == HWY_NEON
+  __asm__("" : "+w"(v.raw));
+#endif
+  return v;
+}
+
 // The best dark arc of n contiguous ring pixels (circularly): the min over arcs of the
-// arc's max (the one reduction: bright lanes come to it inverted). An arc of odd length
-// L + 1 is a run of even length L at an even index plus one neighbour; an arc of even length
-// L + 2 is such a run plus the next pair, or plus both neighbours.
-template <int N, int n>
-HWY_INLINE V best_dark_arc(const V* x) {
+// arc's max (the one reduction: bright lanes come to it inverted), x(k) giving ring value k.
+// An arc of odd length L + 1 is a run of even length L at an even index plus one neighbour;
+// an arc of even length L + 2 is such a run plus the next pair, or plus both neighbours.
+//
+// The order is the x86 kernels' (src/x86/segment_test_blocks.inl), chosen for AVX2's sixteen
+// registers: each ring value has two uses, its pair and one run's ends (x[2i-1] with
+// x[2i+L]). Phase 1 walks the ring along those uses (ArcWalk), so a value is made just
+// before its first use and is dead after its second; phase 2 forms the runs arc by arc.
+// With all N values made first, about a dozen vectors per block were spilled.
+template <int N, int L>
+struct ArcWalk {
+  int even[N / 2];     // step s starts at the even ring index even[s]
+  bool opens[N / 2];   // ... which the walk has not reached before: it is loaded there
+  bool closes[N / 2];  // step s's ends close its cycle (the next value is its first)
+  constexpr ArcWalk() : even{}, opens{}, closes{} {
+    bool seen[N / 2] = {};
+    int k = 0, first = 0;
+    for (int s = 0; s < N / 2; ++s) {
+      if (seen[k / 2]) {
+        k = 0;
+        while (seen[k / 2]) k += 2;
+      }
+      opens[s] = s == 0 || k != (even[s - 1] + 2 + L) % N;
+      if (opens[s]) first = k;
+      even[s] = k;
+      seen[k / 2] = true;
+      k = (k + 2 + L) % N;
+      closes[s] = k == first;
+    }
+  }
+};
+
+template <int N, int n, class X>
+HWY_INLINE V best_dark_arc(X x) {
   constexpr int half = N / 2;
   constexpr int L = n % 2 != 0 ? n - 1 : n - 2;
   static_assert(L >= 4 && L <= 10 && L % 2 == 0, "pattern outside 5_8 .. 12_16");
-  V pair[half], four[half], run[half];
-  for (int i = 0; i < half; ++i) pair[i] = hn::Max(x[2 * i], x[2 * i + 1]);
-  for (int i = 0; i < half; ++i) four[i] = hn::Max(pair[i], pair[(i + 1) % half]);
-  for (int i = 0; i < half; ++i) {
-    if (L == 4) run[i] = four[i];
-    else if (L == 6) run[i] = hn::Max(four[i], pair[(i + 2) % half]);
-    else if (L == 8) run[i] = hn::Max(four[i], four[(i + 2) % half]);
-    else run[i] = hn::Max(hn::Max(four[i], four[(i + 2) % half]), pair[(i + 4) % half]);
+  constexpr ArcWalk<N, L> walk;
+  // Phase 1: pair[j] = max(x[2j], x[2j+1]); ends[i] joins the pixels before and after run i,
+  // x[2i-1] and x[2i+L] (their min for odd n, their max for even n).
+  V pair[half], ends[half];
+  V cur = x(0), first = cur;
+#pragma GCC unroll 8
+  for (int s = 0; s < half; ++s) {
+    const int k = walk.even[s];
+    if (walk.opens[s] && s != 0) first = cur = x(k);
+    const V odd = in_register(x(k + 1));
+    pair[k / 2] = hn::Max(cur, odd);
+    const V next = walk.closes[s] ? first : in_register(x((k + 2 + L) % N));
+    ends[(k / 2 + 1) % half] = n % 2 != 0 ? hn::Min(odd, next) : hn::Max(odd, next);
+    cur = next;
   }
-  V best = run[0];
+  // Phase 2, arc by arc: run i is the max of pair[i .. i + L/2 - 1], each four made just
+  // before the first arc that needs it.
+  V four[half];
+  auto make_four = [&](int j) HWY_ATTR __attribute__((always_inline)) {
+    four[j] = hn::Max(pair[j], pair[(j + 1) % half]);
+  };
+  make_four(0);
+  if (L >= 8) make_four(1);
+  V best = hn::Zero(D());
+#pragma GCC unroll 8
   for (int i = 0; i < half; ++i) {
-    const V left = x[(2 * i + N - 1) % N];  // the pixel before run i
-    const V right = x[(2 * i + L) % N];     // the pixel after it
-    const V ext = n % 2 != 0 ? hn::Min(left, right)
-                             : hn::Min(pair[(i + L / 2) % half], hn::Max(left, right));
-    const V arc = hn::Max(run[i], ext);
+    if (L >= 8 && i + 2 < half) make_four(i + 2);
+    else if (L < 8 && i + 1 < half) make_four(i + 1);
+    V run;
+    if (L == 4) run = four[i];
+    else if (L == 6) run = hn::Max(four[i], pair[(i + 2) % half]);
+    else if (L == 8) run = hn::Max(four[i], four[(i + 2) % half]);
+    else run = hn::Max(hn::Max(four[i], four[(i + 2) % half]), pair[(i + 4) % half]);
+    // odd n: arcs 2i-1 .. 2i+L-1 and 2i .. 2i+L; even n: arcs 2i .. 2i+L+1 (the next pair)
+    // and 2i-1 .. 2i+L (both neighbours)
+    const V ext = n % 2 != 0 ? ends[i] : hn::Min(pair[(i + L / 2) % half], ends[i]);
+    const V arc = hn::Max(run, ext);
     best = i == 0 ? arc : hn::Min(best, arc);
   }
   return best;
@@ -127,10 +191,11 @@ HWY_INLINE bool opposite_pairs_test(const RowWindow<N>& w, int x, V t, std::uint
   const V p = hn::LoadU(du8, w.row[Circle<N>::kRadius] + x);
   V ring[N];
   load_ring<N>(w, x, ring);
-  V min_p = hn::Max(ring[0], ring[half]), max_q = hn::Min(ring[0], ring[half]);
-  for (int k = 1; k < half; ++k) {
-    min_p = hn::Min(min_p, hn::Max(ring[k], ring[k + half]));
-    max_q = hn::Max(max_q, hn::Min(ring[k], ring[k + half]));
+  V min_p, max_q;
+  for (int k = 0; k < half; ++k) {
+    const V near = in_register(ring[k]), far = in_register(ring[k + half]);
+    min_p = k == 0 ? hn::Max(near, far) : hn::Min(min_p, hn::Max(near, far));
+    max_q = k == 0 ? hn::Min(near, far) : hn::Max(max_q, hn::Min(near, far));
   }
   const V bright = hn::SaturatedSub(hn::Min(min_p, max_q), hn::SaturatedAdd(p, t));
   const V dark = hn::SaturatedSub(hn::SaturatedSub(p, t), hn::Max(min_p, max_q));
@@ -151,8 +216,10 @@ HWY_INLINE std::uint64_t lane_polarity_block(const RowWindow<N>& w, int x, V t,
   const V p = hn::Xor(hn::LoadU(du8, w.row[Circle<N>::kRadius] + x), flip);
   V ring[N];
   load_ring<N>(w, x, ring);
-  for (int k = 0; k < N; ++k) ring[k] = hn::Xor(ring[k], flip);
-  const V m = hn::SaturatedSub(hn::SaturatedSub(p, t), best_dark_arc<N, n>(ring));
+  const V best = best_dark_arc<N, n>([&](int k) HWY_ATTR __attribute__((always_inline)) {
+    return hn::Xor(ring[k], flip);  // made where the walk needs it (best_dark_arc)
+  });
+  const V m = hn::SaturatedSub(hn::SaturatedSub(p, t), best);
   const auto zero_lanes = hn::Eq(m, hn::Zero(du8));
   hn::StoreU(hn::IfThenZeroElse(zero_lanes, hn::SaturatedAdd(m, t)), du8, out);
   std::uint8_t bytes[8] = {0, 0, 0, 0, 0, 0, 0, 0};  // at most 64 lanes: a bit each

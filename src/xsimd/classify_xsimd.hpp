@@ -138,31 +138,96 @@ FASTCORNER_XSIMD_INLINE bool any_nonzero(const B& v) {
   return !xsimd::all(v == B(static_cast<std::uint8_t>(0)));
 }
 
+// v, from here on held in a register. Where a loaded batch has two uses (a pair's max and
+// min in stage 2), GCC folds the load into both: 25 loads per block instead of 17 (as in
+// src/x86/segment_test_blocks.inl). The empty asm names the vector registers of x86 ("v")
+// and ARM ("w"); elsewhere v is returned as it is.
+template <class B>
+FASTCORNER_XSIMD_INLINE B in_register(const B& v) {
+  auto r = static_cast<typename B::register_type>(v);
+#if defined(__x86_64__) || defined(__i386__)
+  __asm__("" : "+v"(r));
+#elif defined(__aarch64__) || defined(__arm__)
+  __asm__("" : "+w"(r));
+#endif
+  return B(r);
+}
+
 // The best dark arc of n contiguous ring pixels (circularly): the min over arcs of the
-// arc's max (the one reduction: bright lanes come to it inverted). An arc of odd length
-// L + 1 is a run of even length L at an even index plus one neighbour; an arc of even length
-// L + 2 is such a run plus the next pair, or plus both neighbours.
-template <int N, int n, class B>
-FASTCORNER_XSIMD_INLINE B best_dark_arc(const B* x) {
+// arc's max (the one reduction: bright lanes come to it inverted), x(k) giving ring value k.
+// An arc of odd length L + 1 is a run of even length L at an even index plus one neighbour;
+// an arc of even length L + 2 is such a run plus the next pair, or plus both neighbours.
+//
+// The order is the x86 kernels' (src/x86/segment_test_blocks.inl), chosen for AVX2's sixteen
+// registers: each ring value has two uses, its pair and one run's ends (x[2i-1] with
+// x[2i+L]). Phase 1 walks the ring along those uses (ArcWalk), so a value is made just
+// before its first use and is dead after its second; phase 2 forms the runs arc by arc.
+// With all N values made first, about a dozen vectors per block were spilled.
+template <int N, int L>
+struct ArcWalk {
+  int even[N / 2];     // step s starts at the even ring index even[s]
+  bool opens[N / 2];   // ... which the walk has not reached before: it is loaded there
+  bool closes[N / 2];  // step s's ends close its cycle (the next value is its first)
+  constexpr ArcWalk() : even{}, opens{}, closes{} {
+    bool seen[N / 2] = {};
+    int k = 0, first = 0;
+    for (int s = 0; s < N / 2; ++s) {
+      if (seen[k / 2]) {
+        k = 0;
+        while (seen[k / 2]) k += 2;
+      }
+      opens[s] = s == 0 || k != (even[s - 1] + 2 + L) % N;
+      if (opens[s]) first = k;
+      even[s] = k;
+      seen[k / 2] = true;
+      k = (k + 2 + L) % N;
+      closes[s] = k == first;
+    }
+  }
+};
+
+template <int N, int n, class B, class X>
+FASTCORNER_XSIMD_INLINE B best_dark_arc(X x) {
   constexpr int half = N / 2;
   constexpr int L = n % 2 != 0 ? n - 1 : n - 2;
   static_assert(L >= 4 && L <= 10 && L % 2 == 0, "pattern outside 5_8 .. 12_16");
-  B pair[half], four[half], run[half];
-  for (int i = 0; i < half; ++i) pair[i] = vmax(x[2 * i], x[2 * i + 1]);
-  for (int i = 0; i < half; ++i) four[i] = vmax(pair[i], pair[(i + 1) % half]);
-  for (int i = 0; i < half; ++i) {
-    if (L == 4) run[i] = four[i];
-    else if (L == 6) run[i] = vmax(four[i], pair[(i + 2) % half]);
-    else if (L == 8) run[i] = vmax(four[i], four[(i + 2) % half]);
-    else run[i] = vmax(vmax(four[i], four[(i + 2) % half]), pair[(i + 4) % half]);
+  constexpr ArcWalk<N, L> walk;
+  // Phase 1: pair[j] = max(x[2j], x[2j+1]); ends[i] joins the pixels before and after run i,
+  // x[2i-1] and x[2i+L] (their min for odd n, their max for even n).
+  B pair[half], ends[half];
+  B cur = x(0), first = cur;
+#pragma GCC unroll 8
+  for (int s = 0; s < half; ++s) {
+    const int k = walk.even[s];
+    if (walk.opens[s] && s != 0) first = cur = x(k);
+    const B odd = in_register(x(k + 1));
+    pair[k / 2] = vmax(cur, odd);
+    const B next = walk.closes[s] ? first : in_register(x((k + 2 + L) % N));
+    ends[(k / 2 + 1) % half] = n % 2 != 0 ? vmin(odd, next) : vmax(odd, next);
+    cur = next;
   }
-  B best = run[0];
+  // Phase 2, arc by arc: run i is the max of pair[i .. i + L/2 - 1], each four made just
+  // before the first arc that needs it.
+  B four[half];
+  auto make_four = [&](int j) __attribute__((always_inline)) {
+    four[j] = vmax(pair[j], pair[(j + 1) % half]);
+  };
+  make_four(0);
+  if (L >= 8) make_four(1);
+  B best(static_cast<std::uint8_t>(0));
+#pragma GCC unroll 8
   for (int i = 0; i < half; ++i) {
-    const B left = x[(2 * i + N - 1) % N];  // the pixel before run i
-    const B right = x[(2 * i + L) % N];     // the pixel after it
-    const B ext = n % 2 != 0 ? vmin(left, right)
-                             : vmin(pair[(i + L / 2) % half], vmax(left, right));
-    const B arc = vmax(run[i], ext);
+    if (L >= 8 && i + 2 < half) make_four(i + 2);
+    else if (L < 8 && i + 1 < half) make_four(i + 1);
+    B run;
+    if (L == 4) run = four[i];
+    else if (L == 6) run = vmax(four[i], pair[(i + 2) % half]);
+    else if (L == 8) run = vmax(four[i], four[(i + 2) % half]);
+    else run = vmax(vmax(four[i], four[(i + 2) % half]), pair[(i + 4) % half]);
+    // odd n: arcs 2i-1 .. 2i+L-1 and 2i .. 2i+L; even n: arcs 2i .. 2i+L+1 (the next pair)
+    // and 2i-1 .. 2i+L (both neighbours)
+    const B ext = n % 2 != 0 ? ends[i] : vmin(pair[(i + L / 2) % half], ends[i]);
+    const B arc = vmax(run, ext);
     best = i == 0 ? arc : vmin(best, arc);
   }
   return best;
@@ -210,10 +275,11 @@ FASTCORNER_XSIMD_INLINE bool opposite_pairs_test(const RowWindow<N>& w, int x, c
   const B p = B::load_unaligned(w.row[Circle<N>::kRadius] + x);
   B ring[N];
   load_ring<N>(w, x, ring);
-  B min_p = vmax(ring[0], ring[half]), max_q = vmin(ring[0], ring[half]);
-  for (int k = 1; k < half; ++k) {
-    min_p = vmin(min_p, vmax(ring[k], ring[k + half]));
-    max_q = vmax(max_q, vmin(ring[k], ring[k + half]));
+  B min_p, max_q;
+  for (int k = 0; k < half; ++k) {
+    const B near = in_register(ring[k]), far = in_register(ring[k + half]);
+    min_p = k == 0 ? vmax(near, far) : vmin(min_p, vmax(near, far));
+    max_q = k == 0 ? vmin(near, far) : vmax(max_q, vmin(near, far));
   }
   const B bright = xsimd::ssub(vmin(min_p, max_q), xsimd::sadd(p, t));
   const B dark = xsimd::ssub(xsimd::ssub(p, t), vmax(min_p, max_q));
@@ -235,8 +301,10 @@ FASTCORNER_XSIMD_INLINE std::uint64_t lane_polarity_block(const RowWindow<N>& w,
   const B p = B::load_unaligned(w.row[Circle<N>::kRadius] + x) ^ flip;
   B ring[N];
   load_ring<N>(w, x, ring);
-  for (int k = 0; k < N; ++k) ring[k] = ring[k] ^ flip;
-  const B m = xsimd::ssub(xsimd::ssub(p, t), best_dark_arc<N, n>(ring));
+  const B best = best_dark_arc<N, n, B>([&](int k) __attribute__((always_inline)) {
+    return ring[k] ^ flip;  // made where the walk needs it (best_dark_arc)
+  });
+  const B m = xsimd::ssub(xsimd::ssub(p, t), best);
   xsimd::select(m == zero, zero, xsimd::sadd(m, t)).store_unaligned(out);
   return u8_nonzero_lanes<typename B::arch_type>::of(m);
 }
