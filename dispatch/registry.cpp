@@ -1,7 +1,7 @@
 // The registry table and the one-time choice of the "auto" kernel.
 //
 // Order is priority: the dispatcher takes the first entry that is compiled in, supported
-// by this CPU and eligible. FASTCORNER_KERNEL can force any usable entry; otherwise, or
+// by this CPU and eligible (on AMD CPUs avx512 first, best_usable()). FASTCORNER_KERNEL can force any usable entry; otherwise, or
 // when it names something unusable, the best usable kernel runs and auto_choice() says why.
 #include "registry.hpp"
 
@@ -159,7 +159,8 @@ const KernelEntry kRegistry[] = {
     // in three: candidates packed 64 to a line and tested from registers). avx2 next: 512-bit
     // byte min/max issue on one port of these cores against two for 256 bits, so avx512
     // without compaction does the same work per cycle on blocks that pass the pre-tests more
-    // often (0.96x to 0.99x).
+    // often (0.96x to 0.99x). That order is the Xeon's (sessions 1 to 9); on AMD CPUs
+    // best_usable() takes avx512 first (the Zen 5 of the later sessions).
     {"avx512-vbmi2", "x86 AVX-512 VBMI2, 64 pixels per step, candidate lanes compacted",
      kAvx512Vbmi2, has_avx512vbmi2, true, kSuppress512, kScanMarks},
     {"avx2", "x86 AVX2, 32 pixels per step", kAvx2, has_avx2, true, {}, kMarksSteps},

@@ -164,8 +164,9 @@ HWY_INLINE bool cardinal_test(const RowWindow<N>& w, int x, V t) {
   constexpr int q = N / 4;
   const D du8;
   const V p = hn::LoadU(du8, w.row[Circle<N>::kRadius] + x);
-  const V a = hn::LoadU(du8, w.ring(0, x)), b = hn::LoadU(du8, w.ring(q, x));
-  const V c = hn::LoadU(du8, w.ring(2 * q, x)), d = hn::LoadU(du8, w.ring(3 * q, x));
+  // (each of the four has two uses, a max and a min: loaded once)
+  const V a = in_register(hn::LoadU(du8, w.ring(0, x))), b = in_register(hn::LoadU(du8, w.ring(q, x)));
+  const V c = in_register(hn::LoadU(du8, w.ring(2 * q, x))), d = in_register(hn::LoadU(du8, w.ring(3 * q, x)));
   // A lane passes iff bright_key > p + t (dark_key < p - t).
   V bright_key, dark_key;
   if (n >= 3 * q) {  // three of the four: both of one opposite pair, one of the other

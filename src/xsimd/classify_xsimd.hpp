@@ -247,8 +247,9 @@ template <int N, int n, class B>
 FASTCORNER_XSIMD_INLINE bool cardinal_test(const RowWindow<N>& w, int x, const B& t) {
   constexpr int q = N / 4;
   const B p = B::load_unaligned(w.row[Circle<N>::kRadius] + x);
-  const B a = B::load_unaligned(w.ring(0, x)), b = B::load_unaligned(w.ring(q, x));
-  const B c = B::load_unaligned(w.ring(2 * q, x)), d = B::load_unaligned(w.ring(3 * q, x));
+  // (each of the four has two uses, a max and a min: loaded once)
+  const B a = in_register(B::load_unaligned(w.ring(0, x))), b = in_register(B::load_unaligned(w.ring(q, x)));
+  const B c = in_register(B::load_unaligned(w.ring(2 * q, x))), d = in_register(B::load_unaligned(w.ring(3 * q, x)));
   // A lane passes iff bright_key > p + t (dark_key < p - t).
   B bright_key, dark_key;
   if (n >= 3 * q) {  // three of the four: both of one opposite pair, one of the other
