@@ -8,6 +8,7 @@
 #include <utility>  // std::integer_sequence: compile time only, no code
 
 #include "../../dispatch/kernels.hpp"
+#include "../common/arc_walk.hpp"
 
 namespace fastcorner {
 namespace avx2 {

@@ -7,6 +7,7 @@
 #include <utility>  // std::integer_sequence: compile time only, no code
 
 #include "../../dispatch/kernels.hpp"
+#include "../common/arc_walk.hpp"
 
 #define FASTCORNER_X86_COMPACT_LANES 1
 

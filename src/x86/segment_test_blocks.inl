@@ -55,34 +55,11 @@ __attribute__((always_inline)) inline V in_register(V v) {
 // index; even arcs of length L + 2 are that plus the next pair, or that plus both
 // neighbours. So only N/2 runs of each even length are formed.
 //
-// The order is chosen for AVX2's sixteen registers. Each ring value has two uses: its pair
-// m2[k/2] and one extension e[i] (x[2i-1] with x[2i+L]). Phase 1 walks the ring along
-// those uses (ArcWalk), so that a value is loaded just before its first use and dead after
-// its second; phase 2 forms the runs in arc order, each m4 just before the first arc that
-// needs it. Done all at once (sixteen values, then every pair, then every four), stage 3
-// spilled a dozen vectors per block.
-template <int N, int L>
-struct ArcWalk {
-  int even[N / 2];        // step s starts at the even ring index even[s]
-  bool opens[N / 2];      // ... which the walk has not reached before: it is loaded there
-  bool closes[N / 2];     // step s's extension ends where its cycle began
-  constexpr ArcWalk() : even{}, opens{}, closes{} {
-    bool seen[N / 2] = {};
-    int k = 0, first = 0;
-    for (int s = 0; s < N / 2; ++s) {
-      if (seen[k / 2]) {
-        k = 0;
-        while (seen[k / 2]) k += 2;
-      }
-      opens[s] = s == 0 || k != (even[s - 1] + 2 + L) % N;
-      if (opens[s]) first = k;
-      even[s] = k;
-      seen[k / 2] = true;
-      k = (k + 2 + L) % N;
-      closes[s] = k == first;
-    }
-  }
-};
+// The order is chosen for AVX2's sixteen registers. Phase 1 walks the ring along each
+// value's two uses (detail::ArcWalk, src/common/arc_walk.hpp), so that a value is loaded
+// just before its first use and dead after its second; phase 2 forms the runs in arc order,
+// each m4 just before the first arc that needs it. Done all at once (sixteen values, then
+// every pair, then every four), stage 3 spilled a dozen vectors per block.
 
 template <int N, int n, class X>
 __attribute__((always_inline)) inline typename O::V best_dark_arc(X x) {
@@ -90,7 +67,7 @@ __attribute__((always_inline)) inline typename O::V best_dark_arc(X x) {
   constexpr int H = N / 2;
   constexpr int L = (n % 2 != 0) ? n - 1 : n - 2;  // even run length at even starts
   static_assert(L >= 4 && L <= 10 && L % 2 == 0, "pattern outside 5_8 .. 12_16");
-  constexpr ArcWalk<N, L> walk;
+  constexpr detail::ArcWalk<N, L> walk;
   // Phase 1: m2[j] = max(x[2j], x[2j+1]); e[i] pairs the ends that extend run i, x[2i-1]
   // before it and x[2i+L] after it (their min for odd n; for even n their max, then the
   // next pair).

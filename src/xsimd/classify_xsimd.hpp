@@ -29,6 +29,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "../common/arc_walk.hpp"
 #include "../core/kernel.hpp"
 
 #define FASTCORNER_XSIMD_INLINE inline __attribute__((always_inline))
@@ -159,39 +160,17 @@ FASTCORNER_XSIMD_INLINE B in_register(const B& v) {
 // an arc of even length L + 2 is such a run plus the next pair, or plus both neighbours.
 //
 // The order is the x86 kernels' (src/x86/segment_test_blocks.inl), chosen for AVX2's sixteen
-// registers: each ring value has two uses, its pair and one run's ends (x[2i-1] with
-// x[2i+L]). Phase 1 walks the ring along those uses (ArcWalk), so a value is made just
-// before its first use and is dead after its second; phase 2 forms the runs arc by arc.
-// With all N values made first, about a dozen vectors per block were spilled.
-template <int N, int L>
-struct ArcWalk {
-  int even[N / 2];     // step s starts at the even ring index even[s]
-  bool opens[N / 2];   // ... which the walk has not reached before: it is loaded there
-  bool closes[N / 2];  // step s's ends close its cycle (the next value is its first)
-  constexpr ArcWalk() : even{}, opens{}, closes{} {
-    bool seen[N / 2] = {};
-    int k = 0, first = 0;
-    for (int s = 0; s < N / 2; ++s) {
-      if (seen[k / 2]) {
-        k = 0;
-        while (seen[k / 2]) k += 2;
-      }
-      opens[s] = s == 0 || k != (even[s - 1] + 2 + L) % N;
-      if (opens[s]) first = k;
-      even[s] = k;
-      seen[k / 2] = true;
-      k = (k + 2 + L) % N;
-      closes[s] = k == first;
-    }
-  }
-};
+// registers: phase 1 walks the ring along each value's two uses (detail::ArcWalk,
+// src/common/arc_walk.hpp), so a value is made just before its first use and is dead after
+// its second; phase 2 forms the runs arc by arc. With all N values made first, about a
+// dozen vectors per block were spilled.
 
 template <int N, int n, class B, class X>
 FASTCORNER_XSIMD_INLINE B best_dark_arc(X x) {
   constexpr int half = N / 2;
   constexpr int L = n % 2 != 0 ? n - 1 : n - 2;
   static_assert(L >= 4 && L <= 10 && L % 2 == 0, "pattern outside 5_8 .. 12_16");
-  constexpr ArcWalk<N, L> walk;
+  constexpr detail::ArcWalk<N, L> walk;
   // Phase 1: pair[j] = max(x[2j], x[2j+1]); ends[i] joins the pixels before and after run i,
   // x[2i-1] and x[2i+L] (their min for odd n, their max for even n).
   B pair[half], ends[half];
