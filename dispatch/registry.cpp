@@ -1,8 +1,9 @@
 // The registry table and the one-time choice of the "auto" kernel.
 //
 // Order is priority: the dispatcher takes the first entry that is compiled in, supported
-// by this CPU and eligible (on AMD CPUs avx512 first, best_usable()). FASTCORNER_KERNEL can force any usable entry; otherwise, or
-// when it names something unusable, the best usable kernel runs and auto_choice() says why.
+// by this CPU and eligible (on AMD CPUs avx512 first: best_usable()). FASTCORNER_KERNEL can
+// force any usable entry; otherwise, or when it names something unusable, the best usable
+// kernel runs and auto_choice() says why.
 #include "registry.hpp"
 
 #include <cstdlib>
@@ -197,8 +198,8 @@ constexpr std::size_t kRegistrySize = sizeof(kRegistry) / sizeof(kRegistry[0]);
 
 const KernelEntry* best_usable() {
   // On AMD CPUs with AVX-512 avx512 comes first: on the Zen 5 this project measures, 512-bit
-  // byte min/max issue on four ports and a byte compress or expand takes about seven cycles,
-  // and avx512 measured 1.16 of avx2's speed against avx512-vbmi2's 1.04 (9_16; ahead on 7_12
+  // byte min/max issue on four ports and a byte compress or expand takes about five cycles,
+  // and avx512 measured 1.15 of avx2's speed against avx512-vbmi2's 1.01 (9_16; ahead on 7_12
   // and 5_8 too; docs/kernels-x86.md, twelfth session). The table's order is the Xeon's.
   if (cpu_features().amd) {
     const KernelEntry* k = find_kernel("avx512");

@@ -40,9 +40,9 @@ struct RowWindow {
   }
 };
 
-// v, from here on held in a register. Where a loaded vector has two uses (a pair's max and
-// min in stage 2), GCC folds the load into both, and stage 2, which loads bound, then
-// loaded 25 vectors per block instead of 17.
+// v, from here on held in a register. Where a loaded vector has two uses (a max and a min),
+// GCC folds the load into both: stage 2, which loads bound, loaded 25 vectors per block
+// instead of 17.
 template <class V>
 __attribute__((always_inline)) inline V in_register(V v) {
   __asm__("" : "+v"(v));
@@ -59,8 +59,8 @@ __attribute__((always_inline)) inline V in_register(V v) {
 // value's two uses (detail::ArcWalk, src/common/arc_walk.hpp), so that a value is loaded
 // just before its first use and dead after its second; phase 2 forms the runs in arc order,
 // each m4 just before the first arc that needs it. Done all at once (sixteen values, then
-// every pair, then every four), stage 3 spilled a dozen vectors per block.
-
+// every pair, then every four), stage 3 spilled a dozen vectors per block. x(k) gives ring
+// value k (loaded, and inverted where the lane is bright).
 template <int N, int n, class X>
 __attribute__((always_inline)) inline typename O::V best_dark_arc(X x) {
   using V = typename O::V;
@@ -323,11 +323,10 @@ __attribute__((always_inline)) inline unsigned opposite_pairs_candidates(const R
 // inverted (x -> 255 - x, an exact mirror of the strict test and of the score in saturating
 // arithmetic: 255 - sat_sub(p, t) = sat_add(255 - p, t)), so the one dark computation gives
 // their bright strength. max(0, M - t) is subs(p - t, best dark arc), non-zero exactly for
-// corners (SPEC section 3), whose strength is then m + t. The inversions are XORs, which
-// issue beside the min/max (port 5 for AVX2, ports 0 and 5 at 512 bits).
-// A corner's strength M = m + t is p - best, exact in wrapping arithmetic there (p > best
-// + t), so no saturating add forms it; with mask registers the corners are one compare,
-// own > best, and the strength a zero-masked subtract (Ops::corner_strength).
+// corners (SPEC section 3). Their strength m + t is p - best, exact in wrapping arithmetic
+// there (p > best + t), so no saturating add forms it; with mask registers the corners are
+// one compare, sat(p - t) > best, and the strengths a zero-masked subtract
+// (Ops::corner_strength).
 template <int N, int n, class Ops = O>
 __attribute__((always_inline)) inline typename O::V strength_in_own_polarity(typename O::V p,
                                                                              const typename O::V* ring,
