@@ -55,8 +55,8 @@ HWY_INLINE bool any_nonzero(V v) {
   return !hn::AllTrue(du8, hn::Eq(v, hn::Zero(du8)));
 }
 
-// v, from here on held in a register. Where a loaded vector has two uses (a pair's max and
-// min in stage 2), GCC folds the load into both: 25 loads per block instead of 17 (as in
+// v, from here on held in a register. Where a loaded vector has two uses (a max and a
+// min), GCC folds the load into both: stage 2 loaded 25 vectors per block instead of 17 (as in
 // src/x86/segment_test_blocks.inl). The empty asm names the vector registers of the x86
 // targets ("v") and NEON ("w"); on any other target (EMU128 and SCALAR hold arrays) v is
 // returned as it is.
@@ -79,7 +79,6 @@ HWY_INLINE V in_register(V v) {
 // src/common/arc_walk.hpp), so a value is made just before its first use and is dead after
 // its second; phase 2 forms the runs arc by arc. With all N values made first, about a
 // dozen vectors per block were spilled.
-
 template <int N, int n, class X>
 HWY_INLINE V best_dark_arc(X x) {
   constexpr int half = N / 2;
@@ -144,8 +143,10 @@ HWY_INLINE bool cardinal_test(const RowWindow<N>& w, int x, V t) {
   const D du8;
   const V p = hn::LoadU(du8, w.row[Circle<N>::kRadius] + x);
   // (each of the four has two uses, a max and a min: loaded once)
-  const V a = in_register(hn::LoadU(du8, w.ring(0, x))), b = in_register(hn::LoadU(du8, w.ring(q, x)));
-  const V c = in_register(hn::LoadU(du8, w.ring(2 * q, x))), d = in_register(hn::LoadU(du8, w.ring(3 * q, x)));
+  const V a = in_register(hn::LoadU(du8, w.ring(0, x)));
+  const V b = in_register(hn::LoadU(du8, w.ring(q, x)));
+  const V c = in_register(hn::LoadU(du8, w.ring(2 * q, x)));
+  const V d = in_register(hn::LoadU(du8, w.ring(3 * q, x)));
   // A lane passes iff bright_key > p + t (dark_key < p - t).
   V bright_key, dark_key;
   if (n >= 3 * q) {  // three of the four: both of one opposite pair, one of the other

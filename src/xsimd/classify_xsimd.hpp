@@ -139,8 +139,8 @@ FASTCORNER_XSIMD_INLINE bool any_nonzero(const B& v) {
   return !xsimd::all(v == B(static_cast<std::uint8_t>(0)));
 }
 
-// v, from here on held in a register. Where a loaded batch has two uses (a pair's max and
-// min in stage 2), GCC folds the load into both: 25 loads per block instead of 17 (as in
+// v, from here on held in a register. Where a loaded batch has two uses (a max and a
+// min), GCC folds the load into both: stage 2 loaded 25 vectors per block instead of 17 (as in
 // src/x86/segment_test_blocks.inl). The empty asm names the vector registers of x86 ("v")
 // and ARM ("w"); elsewhere v is returned as it is.
 template <class B>
@@ -164,7 +164,6 @@ FASTCORNER_XSIMD_INLINE B in_register(const B& v) {
 // src/common/arc_walk.hpp), so a value is made just before its first use and is dead after
 // its second; phase 2 forms the runs arc by arc. With all N values made first, about a
 // dozen vectors per block were spilled.
-
 template <int N, int n, class B, class X>
 FASTCORNER_XSIMD_INLINE B best_dark_arc(X x) {
   constexpr int half = N / 2;
@@ -227,8 +226,10 @@ FASTCORNER_XSIMD_INLINE bool cardinal_test(const RowWindow<N>& w, int x, const B
   constexpr int q = N / 4;
   const B p = B::load_unaligned(w.row[Circle<N>::kRadius] + x);
   // (each of the four has two uses, a max and a min: loaded once)
-  const B a = in_register(B::load_unaligned(w.ring(0, x))), b = in_register(B::load_unaligned(w.ring(q, x)));
-  const B c = in_register(B::load_unaligned(w.ring(2 * q, x))), d = in_register(B::load_unaligned(w.ring(3 * q, x)));
+  const B a = in_register(B::load_unaligned(w.ring(0, x)));
+  const B b = in_register(B::load_unaligned(w.ring(q, x)));
+  const B c = in_register(B::load_unaligned(w.ring(2 * q, x)));
+  const B d = in_register(B::load_unaligned(w.ring(3 * q, x)));
   // A lane passes iff bright_key > p + t (dark_key < p - t).
   B bright_key, dark_key;
   if (n >= 3 * q) {  // three of the four: both of one opposite pair, one of the other
