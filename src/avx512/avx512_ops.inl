@@ -3,8 +3,9 @@
 // INSIDE its own `namespace fastcorner::<isa> { namespace {`, so each gets its own copy,
 // compiled with its own flags and with internal linkage (docs/STYLE.md, pitfall 1).
 //
-// Mask registers make "any lane non-zero" one vptestmb and "keep lanes where m != 0" one
-// zero-masked move.
+// Mask registers make each stage's last test a compare into a mask, and stage 3's
+// strengths one zero-masked subtract (kMaskCompares: segment_test_blocks.inl takes these
+// paths instead of the saturating subtracts and tests of the kernels without masks).
 struct Avx512Ops {
   using V = __m512i;
   enum { kLanes = 64 };
@@ -13,16 +14,12 @@ struct Avx512Ops {
   static V zero() { return _mm512_setzero_si512(); }
   static V set1(int v) { return _mm512_set1_epi8(static_cast<char>(v)); }
   static V adds(V a, V b) { return _mm512_adds_epu8(a, b); }
-  static V sub(V a, V b) { return _mm512_sub_epi8(a, b); }  // wrapping
   static V subs(V a, V b) { return _mm512_subs_epu8(a, b); }
   static V min(V a, V b) { return _mm512_min_epu8(a, b); }
   static V max(V a, V b) { return _mm512_max_epu8(a, b); }
   static V bit_or(V a, V b) { return _mm512_or_si512(a, b); }
   static V bit_xor(V a, V b) { return _mm512_xor_si512(a, b); }
-  static V zero_lanes(V v) { return _mm512_movm_epi8(_mm512_testn_epi8_mask(v, v)); }  // 0xff where 0
   static V at_least(V a, V b) { return _mm512_movm_epi8(_mm512_cmpge_epu8_mask(a, b)); }  // 0xff where a >= b
-  static bool any(V v) { return _mm512_test_epi8_mask(v, v) != 0; }
-  static V keep_nonzero(V m, V v) { return _mm512_maskz_mov_epi8(_mm512_test_epi8_mask(m, m), v); }
   enum { kShiftedRows = 1 };  // stage 1 beside the centre from aligned vectors
   // The pixels dx away on the same row as the vector `at`, from the vectors before, at and
   // after it (valignq + vpalignr, both on port 5, instead of a split load).
@@ -71,5 +68,4 @@ struct Avx512Ops {
   static std::uint64_t nonzero_lanes(V v) { return _mm512_test_epi8_mask(v, v); }
   // Bit j set iff piece j has a set lane (a non-zero lane).
   static unsigned lane_piece_bits(std::uint64_t m) { return m != 0 ? 1u : 0u; }
-  static unsigned piece_bits(V v) { return lane_piece_bits(nonzero_lanes(v)); }
 };

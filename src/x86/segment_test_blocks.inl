@@ -276,7 +276,8 @@ __attribute__((always_inline)) inline unsigned cardinal_pieces(typename O::V p, 
                                                                typename O::V d, typename O::V tv) {
   if constexpr (Ops::kMaskCompares)
     return Ops::lane_piece_bits(cardinal_lanes<N, n, Ops>(p, a, b, c, d, tv));
-  return O::piece_bits(cardinal_keys<N, n>(p, a, b, c, d, tv));
+  else
+    return Ops::piece_bits(cardinal_keys<N, n>(p, a, b, c, d, tv));
 }
 template <int N, int n>
 __attribute__((always_inline)) inline unsigned cardinal_pieces(const RowWindow<N>& w, int x,
@@ -310,12 +311,14 @@ __attribute__((always_inline)) inline unsigned opposite_pairs_candidates(const R
     max_q = k == 0 ? O::min(near, far) : O::max(max_q, O::min(near, far));
   }
   // may be bright: min(minP, maxQ) > p + t; may be dark: max(minP, maxQ) < p - t
-  if constexpr (Ops::kMaskCompares)
+  if constexpr (Ops::kMaskCompares) {
     return Ops::either_beyond(O::min(min_p, max_q), O::max(min_p, max_q), p, tv, not_dark);
-  const V bright = O::subs(O::min(min_p, max_q), O::adds(p, tv));
-  const V dark = O::subs(O::subs(p, tv), O::max(min_p, max_q));
-  not_dark = O::zero_lanes(dark);
-  return O::piece_bits(O::bit_or(bright, dark));
+  } else {
+    const V bright = O::subs(O::min(min_p, max_q), O::adds(p, tv));
+    const V dark = O::subs(O::subs(p, tv), O::max(min_p, max_q));
+    not_dark = Ops::zero_lanes(dark);
+    return Ops::piece_bits(O::bit_or(bright, dark));
+  }
 }
 
 // The exact strength of lanes each tested in one polarity, from the centre p and the ring
@@ -338,8 +341,10 @@ __attribute__((always_inline)) inline typename O::V strength_in_own_polarity(typ
   const V best = best_dark_arc<N, n>([&](int k) __attribute__((always_inline)) {
     return O::bit_xor(ring[k], not_dark);
   });
-  if constexpr (Ops::kMaskCompares) return Ops::corner_strength(own, own_p, best);
-  return O::keep_nonzero(O::subs(own, best), O::sub(own_p, best));
+  if constexpr (Ops::kMaskCompares)
+    return Ops::corner_strength(own, own_p, best);
+  else
+    return Ops::keep_nonzero(O::subs(own, best), Ops::sub(own_p, best));
 }
 
 // Stage 3, the exact strength of the W pixels starting at x, each lane in the one polarity
