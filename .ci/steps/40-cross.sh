@@ -32,7 +32,10 @@ scripts/cross-test.sh armv7 build-cross-armv7
 full_neon qemu-arm arm-linux-gnueabihf build-cross-armv7
 echo "== 40-cross: armv7 done ($(( $(date +%s) - start )) s)"
 # On the CPU without NEON the kernels that must run are scalar and reference; the NEON ones
-# must be skipped as unsupported. The rest of the suite already ran on armv7 above.
-CROSS_CTEST_ARGS="-R (scalar|reference|neon|forcing|Forcing|KernelSelection)" \
+# must be skipped as unsupported, and dispatch must fall back. The rest of the suite, those
+# two kernels' photograph and output tests included, already ran on armv7 above, so this run
+# is their randomised comparison and the dispatch tests (94 s for every scalar and reference
+# test, 2026-12-14).
+CROSS_CTEST_ARGS="-R (KernelEquivalence.*/(scalar|reference|neon)|forcing|Forcing|KernelSelection)" \
   scripts/cross-test.sh armv7-noneon build-cross-armv7
 echo "== 40-cross: armv7 without NEON done ($(( $(date +%s) - start )) s)"
