@@ -3,6 +3,7 @@
 //
 // "Any lane non-zero" is one vptest; "keep lanes where m != 0" a compare with zero and an
 // andnot (AVX2 has no unsigned byte compare and no mask registers).
+#define FASTCORNER_X86_INTERIOR_UNROLL 2  // segment_test_blocks.inl, for_each_cardinal_block
 #include <immintrin.h>
 
 #include <utility>  // std::integer_sequence: compile time only, no code
@@ -51,6 +52,13 @@ struct O {
   template <class At>
   static void store_pieces(At at, V v) { store(at(0), v); }
   static unsigned piece_bits(V v) { return any(v) ? 1u : 0u; }
+  // count + (v != 0) in two instructions: vptest against zero sets the carry iff v is zero,
+  // and sbb adds 1 - carry. (From the intrinsics GCC makes a zeroing, a setne and an add;
+  // stage 1 runs one per block, in a loop of about 27 instructions.)
+  static long count_nonzero(long count, V v) {
+    __asm__("vptest %1, %2\n\tsbb $-1, %0" : "+r"(count) : "x"(v), "x"(zero()) : "cc");
+    return count;
+  }
   static std::uint64_t nonzero_lanes(V v) {  // bit i: lane i is non-zero
     return ~static_cast<std::uint32_t>(_mm256_movemask_epi8(zero_lanes(v))) & 0xffffffffu;
   }

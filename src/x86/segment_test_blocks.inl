@@ -187,9 +187,11 @@ __attribute__((always_inline)) inline void cardinal_inputs(const RowWindow<N>& w
 // The same inputs for the grid blocks x = from, from + W, ... below `to`, each handed to
 // f(x, p, a, b, c, d). Where the centre row's vectors before and after a block are inside
 // the row (W <= x <= shifted_end), they roll from one block to the next: a block loads one
-// new centre vector, and tests nothing about where it is. The 512-bit kernels unroll that
-// loop twice (FASTCORNER_X86_INTERIOR_UNROLL): their stage 1 alone then takes 0.90 to 0.94
-// of the time, the avx2 kernel 1.007 of it (ninth session, docs/kernels-x86.md).
+// new centre vector, and tests nothing about where it is. The 256- and 512-bit kernels
+// unroll that loop twice (FASTCORNER_X86_INTERIOR_UNROLL): the 512-bit ones' stage 1 alone
+// then takes 0.90 to 0.94 of the time (ninth session, docs/kernels-x86.md); avx2's kernel
+// took 1.007 of it then, and 0.988 (seven runs, 0.976 to 1.006) once stage 1's count was
+// two instructions (thirteenth session).
 #define FASTCORNER_X86_PRAGMA(x) _Pragma(#x)
 #define FASTCORNER_X86_UNROLL(n) FASTCORNER_X86_PRAGMA(GCC unroll n)
 #ifndef FASTCORNER_X86_INTERIOR_UNROLL
@@ -402,6 +404,22 @@ __attribute__((always_inline)) inline int block_grid(const RowWindow<N>& w, int 
 enum { kChunkBlocks = 64 };
 constexpr bool kZeroInStage1 = O::kLanes >= 32;
 
+// count + (keys != 0), for stage 1 of the kernels without mask registers (one piece per
+// block): the kernel's own two-instruction form where it has one (O::count_nonzero, AVX2's
+// vptest and sbb), else its piece bit. The count is 64-bit, so that it indexes the list
+// without a sign extension.
+template <class Ops, class = void>
+constexpr bool kHasCountNonzero = false;
+template <class Ops>
+constexpr bool kHasCountNonzero<Ops, std::void_t<decltype(Ops::count_nonzero(0L, Ops::zero()))>> = true;
+template <class Ops = O>
+__attribute__((always_inline)) inline long count_if_candidate(long count, typename Ops::V keys) {
+  if constexpr (kHasCountNonzero<Ops>)
+    return Ops::count_nonzero(count, keys);
+  else
+    return count + Ops::piece_bits(keys);
+}
+
 template <int N, int n>
 __attribute__((always_inline)) inline void run_stage_lists(const RowWindow<N>& w, int x_begin,
                                                            int last, typename O::V tv,
@@ -431,10 +449,24 @@ __attribute__((always_inline)) inline void run_stage_lists(const RowWindow<N>& w
     };
     if (chunk == grid && grid != x_begin)  // the pixels before the grid
       list_pieces(x_begin, cardinal_pieces<N, n>(w, x_begin, tv));
-    for_each_cardinal_block<N>(
-        w, chunk, chunk_end, [&](int x, V p, V a, V b, V c, V d) __attribute__((always_inline)) {
-          list_pieces(x, cardinal_pieces<N, n>(p, a, b, c, d, tv));
-        });
+    // The grid's blocks: without mask registers (a block is one piece), the count of
+    // count_if_candidate (sse2 0.966 of the kernel's time, avx2 0.97 to 0.99, thirteenth
+    // session); only there, since the same in stage 2 was slower (avx2 1.04).
+    if constexpr (O::kPieces == 1 && !O::kMaskCompares) {
+      long grid_count = candidates;
+      for_each_cardinal_block<N>(
+          w, chunk, chunk_end, [&](int x, V p, V a, V b, V c, V d) __attribute__((always_inline)) {
+            if constexpr (kZeroInStage1) O::store(out + x, O::zero());
+            candidate_at[grid_count] = x;
+            grid_count = count_if_candidate(grid_count, cardinal_keys<N, n>(p, a, b, c, d, tv));
+          });
+      candidates = static_cast<int>(grid_count);
+    } else {
+      for_each_cardinal_block<N>(
+          w, chunk, chunk_end, [&](int x, V p, V a, V b, V c, V d) __attribute__((always_inline)) {
+            list_pieces(x, cardinal_pieces<N, n>(p, a, b, c, d, tv));
+          });
+    }
     if (final_chunk) list_pieces(last, cardinal_pieces<N, n>(w, last, tv));
     // Stage 2 lists the pieces with a candidate of either polarity, each with its lanes'
     // polarity (not_dark, stored where its entry is, before the count moves past it).
