@@ -42,6 +42,7 @@ struct O {
   template <class At>
   static void store_pieces(At at, V v) { store(at(0), v); }
   static unsigned piece_bits(V v) { return any(v) ? 1u : 0u; }
+  static long count_nonzero(long count, V v) { return count + piece_bits(v); }  // stage 1
   static std::uint64_t nonzero_lanes(V v) {  // bit i: lane i is non-zero
     return ~static_cast<unsigned>(_mm_movemask_epi8(zero_lanes(v))) & 0xffffu;
   }

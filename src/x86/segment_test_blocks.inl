@@ -281,13 +281,6 @@ __attribute__((always_inline)) inline unsigned cardinal_pieces(typename O::V p, 
   else
     return Ops::piece_bits(cardinal_keys<N, n>(p, a, b, c, d, tv));
 }
-template <int N, int n>
-__attribute__((always_inline)) inline unsigned cardinal_pieces(const RowWindow<N>& w, int x,
-                                                               typename O::V tv) {
-  typename O::V p, a, b, c, d;
-  cardinal_inputs<N>(w, x, p, a, b, c, d);
-  return cardinal_pieces<N, n>(p, a, b, c, d, tv);
-}
 
 // Stage 2, on the blocks stage 1 let through: a stronger necessary condition per polarity
 // from all N ring pixels, at a third of the cost of the exact test. Any N/2 contiguous ring
@@ -404,20 +397,12 @@ __attribute__((always_inline)) inline int block_grid(const RowWindow<N>& w, int 
 enum { kChunkBlocks = 64 };
 constexpr bool kZeroInStage1 = O::kLanes >= 32;
 
-// count + (keys != 0), for stage 1 of the kernels without mask registers (one piece per
-// block): the kernel's own two-instruction form where it has one (O::count_nonzero, AVX2's
-// vptest and sbb), else its piece bit. The count is 64-bit, so that it indexes the list
-// without a sign extension.
-template <class Ops, class = void>
-constexpr bool kHasCountNonzero = false;
-template <class Ops>
-constexpr bool kHasCountNonzero<Ops, std::void_t<decltype(Ops::count_nonzero(0L, Ops::zero()))>> = true;
+// O::count_nonzero (count + (keys != 0): stage 1's count in the kernels without mask
+// registers), through a dependent name, so that the kernels with masks, which count their
+// mask's bit instead and have no such operation, still compile the branch they discard.
 template <class Ops = O>
-__attribute__((always_inline)) inline long count_if_candidate(long count, typename Ops::V keys) {
-  if constexpr (kHasCountNonzero<Ops>)
-    return Ops::count_nonzero(count, keys);
-  else
-    return count + Ops::piece_bits(keys);
+__attribute__((always_inline)) inline long count_nonzero(long count, typename Ops::V keys) {
+  return Ops::count_nonzero(count, keys);
 }
 
 template <int N, int n>
@@ -439,35 +424,34 @@ __attribute__((always_inline)) inline void run_stage_lists(const RowWindow<N>& w
   for (int chunk = grid;; chunk += kChunkBlocks * W) {
     const bool final_chunk = last - chunk <= kChunkBlocks * W;
     const int chunk_end = final_chunk ? last : chunk + kChunkBlocks * W;
-    int candidates = 0;
-    auto list_pieces = [&](int x, unsigned bits) __attribute__((always_inline)) {
+    // Stage 1 lists each block's pieces that hold a candidate, in a 64-bit count that
+    // indexes the list without a sign extension. Without mask registers (a block is one
+    // piece) the count is O::count_nonzero, two instructions in AVX2 (sse2 0.966 of the
+    // kernel's time, avx2 0.97 to 0.99, thirteenth session; the same in stage 2 was slower,
+    // avx2 1.04).
+    long listed = 0;
+    auto list_block = [&](int x, V p, V a, V b, V c, V d) __attribute__((always_inline)) {
       if constexpr (kZeroInStage1) O::store(out + x, O::zero());  // before stage 3 writes here
-      for (int j = 0; j < P; ++j) {
-        candidate_at[candidates] = x + S * j;
-        candidates += (bits >> j) & 1u;
+      if constexpr (P == 1 && !O::kMaskCompares) {
+        candidate_at[listed] = x;
+        listed = count_nonzero(listed, cardinal_keys<N, n>(p, a, b, c, d, tv));
+      } else {
+        const unsigned bits = cardinal_pieces<N, n>(p, a, b, c, d, tv);
+        for (int j = 0; j < P; ++j) {
+          candidate_at[listed] = x + S * j;
+          listed += (bits >> j) & 1u;
+        }
       }
     };
-    if (chunk == grid && grid != x_begin)  // the pixels before the grid
-      list_pieces(x_begin, cardinal_pieces<N, n>(w, x_begin, tv));
-    // The grid's blocks: without mask registers (a block is one piece), the count of
-    // count_if_candidate (sse2 0.966 of the kernel's time, avx2 0.97 to 0.99, thirteenth
-    // session); only there, since the same in stage 2 was slower (avx2 1.04).
-    if constexpr (O::kPieces == 1 && !O::kMaskCompares) {
-      long grid_count = candidates;
-      for_each_cardinal_block<N>(
-          w, chunk, chunk_end, [&](int x, V p, V a, V b, V c, V d) __attribute__((always_inline)) {
-            if constexpr (kZeroInStage1) O::store(out + x, O::zero());
-            candidate_at[grid_count] = x;
-            grid_count = count_if_candidate(grid_count, cardinal_keys<N, n>(p, a, b, c, d, tv));
-          });
-      candidates = static_cast<int>(grid_count);
-    } else {
-      for_each_cardinal_block<N>(
-          w, chunk, chunk_end, [&](int x, V p, V a, V b, V c, V d) __attribute__((always_inline)) {
-            list_pieces(x, cardinal_pieces<N, n>(p, a, b, c, d, tv));
-          });
-    }
-    if (final_chunk) list_pieces(last, cardinal_pieces<N, n>(w, last, tv));
+    auto list_block_at = [&](int x) __attribute__((always_inline)) {
+      V p, a, b, c, d;
+      cardinal_inputs<N>(w, x, p, a, b, c, d);
+      list_block(x, p, a, b, c, d);
+    };
+    if (chunk == grid && grid != x_begin) list_block_at(x_begin);  // the pixels before the grid
+    for_each_cardinal_block<N>(w, chunk, chunk_end, list_block);
+    if (final_chunk) list_block_at(last);
+    const int candidates = static_cast<int>(listed);
     // Stage 2 lists the pieces with a candidate of either polarity, each with its lanes'
     // polarity (not_dark, stored where its entry is, before the count moves past it).
     int strong = 0;
