@@ -49,6 +49,17 @@ __attribute__((always_inline)) inline V in_register(V v) {
   return v;
 }
 
+// x, as a value that depends on the vector `test`: a list entry tied to the test that
+// decides whether the list keeps it. The entry's store has the count for its address, and
+// the count waits for the previous block's test; issued before this block's loads in
+// program order (as GCC placed it in stage 1), it held them back. Tied to the test, it goes
+// after it (fourteenth session, docs/kernels-x86.md).
+template <class T, class Test>
+__attribute__((always_inline)) inline T after_test(T x, const Test& test) {
+  __asm__("" : "+r"(x) : "v"(test));
+  return x;
+}
+
 // The best dark arc: min over the N arcs of n contiguous ring pixels of the max of x along
 // the arc (the one reduction: bright lanes come to it inverted, strength_in_own_polarity).
 // Every arc of odd length L + 1 contains an arc of even length L that starts at an even
@@ -433,8 +444,9 @@ __attribute__((always_inline)) inline void run_stage_lists(const RowWindow<N>& w
     auto list_block = [&](int x, V p, V a, V b, V c, V d) __attribute__((always_inline)) {
       if constexpr (kZeroInStage1) O::store(out + x, O::zero());  // before stage 3 writes here
       if constexpr (P == 1 && !O::kMaskCompares) {
-        candidate_at[listed] = x;
-        listed = count_nonzero(listed, cardinal_keys<N, n>(p, a, b, c, d, tv));
+        const V keys = cardinal_keys<N, n>(p, a, b, c, d, tv);
+        candidate_at[listed] = after_test(x, keys);
+        listed = count_nonzero(listed, keys);
       } else {
         const unsigned bits = cardinal_pieces<N, n>(p, a, b, c, d, tv);
         for (int j = 0; j < P; ++j) {
