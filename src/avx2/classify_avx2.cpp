@@ -43,15 +43,6 @@ struct O {
     if (dx > 0) return _mm256_alignr_epi8(_mm256_permute2x128_si256(at, after, 0x21), at, dx > 0 ? dx : 1);
     return _mm256_alignr_epi8(at, _mm256_permute2x128_si256(before, at, 0x21), dx < 0 ? 16 + dx : 1);
   }
-  // Stages 2 and 3 on whole blocks (one piece per step in segment_test_blocks.inl's
-  // run_stage_lists): two pieces of 16 lanes per vector cost a vinserti128 and a load more
-  // per ring vector, on the ports the min/max need, and came out 13% slower.
-  enum { kPieces = 1 };
-  template <class At>
-  static V load_pieces(At at) { return load(at(0)); }
-  template <class At>
-  static void store_pieces(At at, V v) { store(at(0), v); }
-  static unsigned piece_bits(V v) { return any(v) ? 1u : 0u; }
   // count + (v != 0) in two instructions: vptest against zero sets the carry iff v is zero,
   // and sbb adds 1 - carry. (From the intrinsics GCC makes a zeroing, a setne and an add;
   // stage 1 runs one per block, in a loop of about 27 instructions.)

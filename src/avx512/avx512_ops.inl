@@ -52,20 +52,5 @@ struct Avx512Ops {
   static V corner_strength(V own, V p, V best) {
     return _mm512_maskz_sub_epi8(_mm512_cmpgt_epu8_mask(own, best), p, best);
   }
-  // Stages 2 and 3 on whole 64-pixel blocks. Until the eleventh session they ran on two
-  // pieces of 32 lanes from two places of the row (a vinserti64x4 per vector), which took
-  // 0.98 of the time on the Sapphire Rapids Xeon of the first sessions, where 512-bit
-  // min/max issue on one port; on the AMD EPYC (Zen 5) the project's machine became, where
-  // they issue on four (tools/port_throughput), whole blocks take 0.92 of the pieces'
-  // time (kernel alone; 0.953 for the whole detector, docs/kernels-x86.md). The pieces had
-  // been for the blocks that pass stage 1 for a few lanes of one half: 64-pixel blocks pass
-  // far more often than 32-pixel ones.
-  enum { kPieces = 1 };
-  template <class At>
-  static V load_pieces(At at) { return load(at(0)); }
-  template <class At>
-  static void store_pieces(At at, V v) { store(at(0), v); }
   static std::uint64_t nonzero_lanes(V v) { return _mm512_test_epi8_mask(v, v); }
-  // Bit j set iff piece j has a set lane (a non-zero lane).
-  static unsigned lane_piece_bits(std::uint64_t m) { return m != 0 ? 1u : 0u; }
 };

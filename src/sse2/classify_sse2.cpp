@@ -16,7 +16,7 @@ namespace {
 
 struct O {
   using V = __m128i;
-  enum { kLanes = 16, kPieces = 1 };  // stages 2 and 3 on whole blocks
+  enum { kLanes = 16 };
   enum { kMaskCompares = 0 };        // no mask registers
   // SSE2 has no byte-wise alignr: stage 1 loads x - 3 and x + 3 (shifted is never called).
   enum { kShiftedRows = 0 };
@@ -36,13 +36,7 @@ struct O {
   static V zero_lanes(V v) { return _mm_cmpeq_epi8(v, _mm_setzero_si128()); }  // 0xff where 0
   static bool any(V v) { return _mm_movemask_epi8(_mm_cmpeq_epi8(v, _mm_setzero_si128())) != 0xffff; }
   static V keep_nonzero(V m, V v) { return _mm_andnot_si128(_mm_cmpeq_epi8(m, _mm_setzero_si128()), v); }
-  // Stages 2 and 3 on whole blocks: one "piece" per step.
-  template <class At>
-  static V load_pieces(At at) { return load(at(0)); }
-  template <class At>
-  static void store_pieces(At at, V v) { store(at(0), v); }
-  static unsigned piece_bits(V v) { return any(v) ? 1u : 0u; }
-  static long count_nonzero(long count, V v) { return count + piece_bits(v); }  // stage 1
+  static long count_nonzero(long count, V v) { return count + (any(v) ? 1 : 0); }  // stage 1
   static std::uint64_t nonzero_lanes(V v) {  // bit i: lane i is non-zero
     return ~static_cast<unsigned>(_mm_movemask_epi8(zero_lanes(v))) & 0xffffu;
   }

@@ -49,7 +49,7 @@ __attribute__((always_inline)) inline V in_register(V v) {
   return v;
 }
 
-// x, as a value that depends on the vector `test`: a list entry tied to the test that
+// x, as a value that depends on `test`: a list entry tied to the test that
 // decides whether the list keeps it. The entry's store has the count for its address, and
 // the count waits for the previous block's test; issued before this block's loads in
 // program order (as GCC placed it in stage 1), it held them back. Tied to the test, it goes
@@ -57,6 +57,11 @@ __attribute__((always_inline)) inline V in_register(V v) {
 template <class T, class Test>
 __attribute__((always_inline)) inline T after_test(T x, const Test& test) {
   __asm__("" : "+r"(x) : "v"(test));
+  return x;
+}
+template <class T>
+__attribute__((always_inline)) inline T after_test(T x, unsigned test) {
+  __asm__("" : "+r"(x) : "r"(test));
   return x;
 }
 
@@ -118,49 +123,22 @@ __attribute__((always_inline)) inline typename O::V best_dark_arc(X x) {
   return best;
 }
 
-// Where a step's lanes come from: a whole block of W pixels at x, or (stages 2 and 3 of the
-// wider kernels) O::kPieces pieces of W / O::kPieces pixels of the row, each at its own x.
-template <int P>
-struct Pieces {
-  int x[P];
-};
-
 #include "../common/mark_steps.inl"
 
-// The same for the pieces of a step (piece j: lanes S j .. S j + S - 1 of the vector).
-template <int P>
-__attribute__((always_inline)) inline void mark_pieces(MarkWriter& marker, std::uint64_t* marks,
-                                                       const Pieces<P>& s, std::uint64_t lanes) {
-  constexpr int S = O::kLanes / P;
-  constexpr std::uint64_t kPiece = S == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << S) - 1;
-  for (int j = 0; j < P; ++j) marker.add(marks, s.x[j], (lanes >> (S * j)) & kPiece);
-}
-
-// Loads ring pixel k (a compile-time index) of the centres of a block or of pieces.
+// Loads ring pixel k (a compile-time index), or the centre, of the block at x.
 template <int N, int k>
 __attribute__((always_inline)) inline typename O::V load_ring(const RowWindow<N>& w, int x) {
   return O::load(w.template at<k>(x));
-}
-template <int N, int k, int P>
-__attribute__((always_inline)) inline typename O::V load_ring(const RowWindow<N>& w,
-                                                              const Pieces<P>& s) {
-  return O::load_pieces([&](int j) __attribute__((always_inline)) { return w.template at<k>(s.x[j]); });
 }
 template <int N>
 __attribute__((always_inline)) inline typename O::V load_centre(const RowWindow<N>& w, int x) {
   return O::load(w.row[Circle<N>::kRadius] + x);
 }
-template <int N, int P>
-__attribute__((always_inline)) inline typename O::V load_centre(const RowWindow<N>& w,
-                                                                const Pieces<P>& s) {
-  return O::load_pieces(
-      [&](int j) __attribute__((always_inline)) { return w.row[Circle<N>::kRadius] + s.x[j]; });
-}
-template <int N, class At, int... k>
-__attribute__((always_inline)) inline void load_ring_all(const RowWindow<N>& w, const At& at,
+template <int N, int... k>
+__attribute__((always_inline)) inline void load_ring_all(const RowWindow<N>& w, int x,
                                                          typename O::V* ring,
                                                          std::integer_sequence<int, k...>) {
-  ((ring[k] = load_ring<N, k>(w, at)), ...);
+  ((ring[k] = load_ring<N, k>(w, x)), ...);
 }
 
 // The centre p and the cardinal ring pixels a, b, c, d (0, N/4, N/2, 3N/4) of the block at x.
@@ -282,17 +260,6 @@ __attribute__((always_inline)) inline std::uint64_t cardinal_lanes(typename O::V
   cardinal_key_pair<N, n>(a, b, c, d, bright_key, dark_key);
   return Ops::lanes_beyond(bright_key, dark_key, p, tv);
 }
-// Stage 1 as piece bits (bit j: piece j of the block holds a candidate lane).
-template <int N, int n, class Ops = O>
-__attribute__((always_inline)) inline unsigned cardinal_pieces(typename O::V p, typename O::V a,
-                                                               typename O::V b, typename O::V c,
-                                                               typename O::V d, typename O::V tv) {
-  if constexpr (Ops::kMaskCompares)
-    return Ops::lane_piece_bits(cardinal_lanes<N, n, Ops>(p, a, b, c, d, tv));
-  else
-    return Ops::piece_bits(cardinal_keys<N, n>(p, a, b, c, d, tv));
-}
-
 // Stage 2, on the blocks stage 1 let through: a stronger necessary condition per polarity
 // from all N ring pixels, at a third of the cost of the exact test. Any N/2 contiguous ring
 // pixels hold exactly one of each opposite pair (k, k + N/2), and an arc of n > N/2 also holds
@@ -300,16 +267,16 @@ __attribute__((always_inline)) inline unsigned cardinal_pieces(typename O::V p, 
 // min over k of max(x_k, x_k+N/2) > p + t (each pair has a bright pixel) and max over k of
 // min(x_k, x_k+N/2) > p + t (some pair is all bright); dark is the dual. The two reductions
 // serve both polarities: bright needs min(minP, maxQ) > p + t, dark max(minP, maxQ) < p - t.
-template <int N, int n, class At, class Ops = O>
+template <int N, int n, class Ops = O>
 __attribute__((always_inline)) inline unsigned opposite_pairs_candidates(const RowWindow<N>& w,
-                                                                         const At& at,
+                                                                         int x,
                                                                          typename O::V tv,
                                                                          typename O::V& not_dark) {
   using V = typename O::V;
   constexpr int H = N / 2;
-  const V p = load_centre<N>(w, at);
+  const V p = load_centre<N>(w, x);
   V ring[N];
-  load_ring_all<N>(w, at, ring, std::make_integer_sequence<int, N>());
+  load_ring_all<N>(w, x, ring, std::make_integer_sequence<int, N>());
   V min_p, max_q;
   for (int k = 0; k < H; ++k) {
     const V near = in_register(ring[k]), far = in_register(ring[k + H]);
@@ -323,7 +290,7 @@ __attribute__((always_inline)) inline unsigned opposite_pairs_candidates(const R
     const V bright = O::subs(O::min(min_p, max_q), O::adds(p, tv));
     const V dark = O::subs(O::subs(p, tv), O::max(min_p, max_q));
     not_dark = Ops::zero_lanes(dark);
-    return Ops::piece_bits(O::bit_or(bright, dark));
+    return Ops::any(O::bit_or(bright, dark)) ? 1u : 0u;
   }
 }
 
@@ -359,14 +326,14 @@ __attribute__((always_inline)) inline typename O::V strength_in_own_polarity(typ
 // a candidate of both, and `not_dark` (0xff where not a dark candidate) is stage 2's dark
 // result compared with zero. Lanes that are candidates of neither come out 0. One pass per
 // block instead of one per polarity and block.
-template <int N, int n, class At>
+template <int N, int n>
 __attribute__((always_inline)) inline typename O::V lane_polarity_strength(const RowWindow<N>& w,
-                                                                           const At& at,
+                                                                           int x,
                                                                            typename O::V tv,
                                                                            typename O::V not_dark) {
   typename O::V ring[N];
-  load_ring_all<N>(w, at, ring, std::make_integer_sequence<int, N>());
-  return strength_in_own_polarity<N, n>(load_centre<N>(w, at), ring, not_dark, tv);
+  load_ring_all<N>(w, x, ring, std::make_integer_sequence<int, N>());
+  return strength_in_own_polarity<N, n>(load_centre<N>(w, x), ring, not_dark, tv);
 }
 
 // Where a row's grid of blocks starts: at the first x >= x_begin whose centre vector is
@@ -386,25 +353,27 @@ __attribute__((always_inline)) inline int block_grid(const RowWindow<N>& w, int 
 // result, so no branch depends on the pixels: on photographs 20 to 80% of blocks pass
 // stage 1, in no pattern a predictor could follow, and a mispredicted branch per block cost
 // as much as the test itself (src/common/block_lists.inl is the same driver for the kernels
-// without pieces or an aligned grid).
+// without an aligned grid).
 //
-// Stage 1 runs on whole blocks: on the grid from block_grid, a first block at x_begin when
-// the grid starts later, and the last block shifted back to end exactly at x_end (it
-// recomputes a few pixels and never reads outside the view). Stages 2 and 3 run on steps
-// of O::kPieces pieces of W / kPieces lanes, each from its own place in the row (kPieces is
-// 1 for SSE2 and AVX2: a step is a block). A block that passes stage 1 mostly does so for a
-// few of its lanes (on the photographs, 60 to 97% of 64-pixel blocks pass, 13 to 23% of
-// pixels), so each block lists only its pieces that hold a candidate lane. The last step of
-// a list repeats its last piece, which stores the same values again.
+// Every stage runs on whole blocks of W pixels: stage 1 on the grid from block_grid, a first
+// block at x_begin when the grid starts later, and the last block shifted back to end
+// exactly at x_end (it recomputes a few pixels and never reads outside the view; where it
+// overlaps another block it writes identical values, a pixel's polarity being its own).
+// Stages 2 and 3 on the blocks listed. (Until the eleventh session the wider kernels ran
+// stages 2 and 3 on two pieces of half a vector each, from two places of the row, for the
+// blocks that pass stage 1 by a few lanes of one half; on the Zen 5, where 512-bit min/max
+// issue on four ports, whole blocks took 0.92 of the time, and in AVX2 the pieces had cost
+// a vinserti128 and a load more per ring vector, 13% slower.)
 //
 // Stage 1 zeroes each block of the output as it tests it (in the same loop, where the
 // store costs no ALU port; a separate pass was a memset call per row, 6% of the avx2
 // kernel's time), except in SSE2, whose 16-byte stores are four per 64 bytes of memset
-// (1.5% slower in the loop; classify_row zeroes the row first there): pieces no stage-3
-// list holds stay 0. Pieces overlap only where the lead or the last block does, and write
-// identical values there (a pixel's polarity is its own, whichever piece holds it).
+// (1.5% slower in the loop; classify_row zeroes the row first there): blocks no stage-3
+// list holds stay 0.
 // A chunk is 64 blocks (a 1920-pixel row of AVX2 blocks in one chunk; as fast as 128, and
-// half the stack: the lanes' polarities of stage 2 take S bytes per piece).
+// half the stack: the lanes' polarities of stage 2 take W bytes per block). Rows that share
+// the lists, up to 64 or 128 blocks of whole rows per chunk, measured 0.98 to 1.04 of the
+// time (fourteenth session, docs/kernels-x86.md).
 enum { kChunkBlocks = 64 };
 constexpr bool kZeroInStage1 = O::kLanes >= 32;
 
@@ -421,38 +390,32 @@ __attribute__((always_inline)) inline void run_stage_lists(const RowWindow<N>& w
                                                            int last, typename O::V tv,
                                                            std::uint8_t* out, std::uint64_t* marks) {
   using V = typename O::V;
-  constexpr int W = O::kLanes, P = O::kPieces, S = W / P;
-  constexpr int kCap = (kChunkBlocks + 2) * P + P;
+  constexpr int W = O::kLanes;
+  // the grid's blocks, the first and the last, and one past them (a block not listed still
+  // writes its entry there)
+  constexpr int kCap = kChunkBlocks + 3;
   int candidate_at[kCap], strong_at[kCap];
-  alignas(64) std::uint8_t not_dark[kCap * S];
-  // The pieces of steps [i, i + P) of a list of `count`: the last entry fills the step up.
-  auto step = [&](const int* list, int i, int count) __attribute__((always_inline)) {
-    Pieces<P> s;
-    for (int j = 0; j < P; ++j) s.x[j] = list[i + j < count ? i + j : count - 1];
-    return s;
-  };
+  alignas(64) std::uint8_t not_dark[kCap * W];
   const int grid = block_grid<N>(w, x_begin, last);
   for (int chunk = grid;; chunk += kChunkBlocks * W) {
     const bool final_chunk = last - chunk <= kChunkBlocks * W;
     const int chunk_end = final_chunk ? last : chunk + kChunkBlocks * W;
-    // Stage 1 lists each block's pieces that hold a candidate, in a 64-bit count that
-    // indexes the list without a sign extension. Without mask registers (a block is one
-    // piece) the count is O::count_nonzero, two instructions in AVX2 (sse2 0.966 of the
-    // kernel's time, avx2 0.97 to 0.99, thirteenth session; the same in stage 2 was slower,
-    // avx2 1.04).
+    // Stage 1 lists the blocks that hold a candidate, in a 64-bit count that indexes the
+    // list without a sign extension. Without mask registers the count is
+    // O::count_nonzero, two instructions in AVX2 (sse2 0.966 of the kernel's time, avx2
+    // 0.97 to 0.99, thirteenth session; the same in stage 2 was slower, avx2 1.04), and the
+    // entry is tied to the test (after_test: avx2 0.97 to 0.99, sse2 0.89 to 0.96, fourteenth
+    // session; in the kernels with masks, 1.00).
     long listed = 0;
     auto list_block = [&](int x, V p, V a, V b, V c, V d) __attribute__((always_inline)) {
       if constexpr (kZeroInStage1) O::store(out + x, O::zero());  // before stage 3 writes here
-      if constexpr (P == 1 && !O::kMaskCompares) {
+      if constexpr (!O::kMaskCompares) {
         const V keys = cardinal_keys<N, n>(p, a, b, c, d, tv);
         candidate_at[listed] = after_test(x, keys);
         listed = count_nonzero(listed, keys);
       } else {
-        const unsigned bits = cardinal_pieces<N, n>(p, a, b, c, d, tv);
-        for (int j = 0; j < P; ++j) {
-          candidate_at[listed] = x + S * j;
-          listed += (bits >> j) & 1u;
-        }
+        candidate_at[listed] = x;
+        listed += cardinal_lanes<N, n>(p, a, b, c, d, tv) != 0;
       }
     };
     auto list_block_at = [&](int x) __attribute__((always_inline)) {
@@ -464,33 +427,26 @@ __attribute__((always_inline)) inline void run_stage_lists(const RowWindow<N>& w
     for_each_cardinal_block<N>(w, chunk, chunk_end, list_block);
     if (final_chunk) list_block_at(last);
     const int candidates = static_cast<int>(listed);
-    // Stage 2 lists the pieces with a candidate of either polarity, each with its lanes'
-    // polarity (not_dark, stored where its entry is, before the count moves past it).
+    // Stage 2 lists the blocks with a candidate of either polarity, each with its lanes'
+    // polarity (not_dark, stored where its entry is, before the count moves past it). The
+    // entry is tied to the test as in stage 1: GCC otherwise issued its store first in the
+    // block or last, as the source's order happened to lead it, and first, avx2 took 1.13
+    // of the time (fourteenth session).
     int strong = 0;
-    for (int i = 0; i < candidates; i += P) {
-      const Pieces<P> s = step(candidate_at, i, candidates);
+    for (int i = 0; i < candidates; ++i) {
+      const int x = candidate_at[i];
       V polarity;
-      const unsigned valid = (candidates - i >= P) ? (1u << P) - 1u : (1u << (candidates - i)) - 1u;
-      const unsigned either = opposite_pairs_candidates<N, n>(w, s, tv, polarity) & valid;
-      int entry[P];
-      for (int j = 0; j < P; ++j) {
-        entry[j] = strong;
-        strong_at[strong] = s.x[j];
-        strong += (either >> j) & 1u;
-      }
-      // in order of j, so a piece not listed is overwritten by the next one at its entry
-      O::store_pieces([&](int j) __attribute__((always_inline)) { return not_dark + S * entry[j]; },
-                      polarity);
+      const unsigned either = opposite_pairs_candidates<N, n>(w, x, tv, polarity);
+      strong_at[strong] = after_test(x, either);
+      O::store(not_dark + W * strong, polarity);
+      strong += either;
     }
     MarkWriter marker;
-    for (int i = 0; i < strong; i += P) {
-      const Pieces<P> s = step(strong_at, i, strong);
-      const V polarity = O::load_pieces([&](int j) __attribute__((always_inline)) {
-        return not_dark + S * (i + j < strong ? i + j : strong - 1);
-      });
-      const V strength = lane_polarity_strength<N, n>(w, s, tv, polarity);
-      O::store_pieces([&](int j) __attribute__((always_inline)) { return out + s.x[j]; }, strength);
-      if (marks != nullptr) mark_pieces(marker, marks, s, O::nonzero_lanes(strength));
+    for (int i = 0; i < strong; ++i) {
+      const int x = strong_at[i];
+      const V strength = lane_polarity_strength<N, n>(w, x, tv, O::load(not_dark + W * i));
+      O::store(out + x, strength);
+      if (marks != nullptr) marker.add(marks, x, O::nonzero_lanes(strength));
     }
     marker.flush();
     if (final_chunk) break;
