@@ -177,10 +177,12 @@ __attribute__((always_inline)) inline void cardinal_inputs(const RowWindow<N>& w
 // f(x, p, a, b, c, d). Where the centre row's vectors before and after a block are inside
 // the row (W <= x <= shifted_end), they roll from one block to the next: a block loads one
 // new centre vector, and tests nothing about where it is. The 256- and 512-bit kernels
-// unroll that loop twice (FASTCORNER_X86_INTERIOR_UNROLL): the 512-bit ones' stage 1 alone
-// then takes 0.90 to 0.94 of the time (ninth session, docs/kernels-x86.md); avx2's kernel
-// took 1.007 of it then, and 0.988 (seven runs, 0.976 to 1.006) once stage 1's count was
-// two instructions (thirteenth session).
+// unroll that loop (FASTCORNER_X86_INTERIOR_UNROLL): twice, the 512-bit ones' stage 1 alone
+// took 0.90 to 0.94 of the time (ninth session, docs/kernels-x86.md), and avx2's kernel
+// 0.988 once stage 1's count was two instructions (thirteenth session); four times instead
+// of twice, avx2 0.981 to 0.985 and avx512 0.979 and 0.984 (eight times: avx2 0.98 still;
+// fourteenth session). The loop runs at the front end's and the vector pipes' bounds
+// together, so fewer instructions around the test count.
 #define FASTCORNER_X86_PRAGMA(x) _Pragma(#x)
 #define FASTCORNER_X86_UNROLL(n) FASTCORNER_X86_PRAGMA(GCC unroll n)
 #ifndef FASTCORNER_X86_INTERIOR_UNROLL
