@@ -43,11 +43,12 @@ struct O {
     if (dx > 0) return _mm256_alignr_epi8(_mm256_permute2x128_si256(at, after, 0x21), at, dx > 0 ? dx : 1);
     return _mm256_alignr_epi8(at, _mm256_permute2x128_si256(before, at, 0x21), dx < 0 ? 16 + dx : 1);
   }
-  // count + (v != 0) in two instructions: vptest against zero sets the carry iff v is zero,
-  // and sbb adds 1 - carry. (From the intrinsics GCC makes a zeroing, a setne and an add;
-  // stage 1 runs one per block, in a loop of about 27 instructions.)
-  static long count_nonzero(long count, V v) {
-    __asm__("vptest %1, %2\n\tsbb $-1, %0" : "+r"(count) : "x"(v), "x"(zero()) : "cc");
+  // count + (v != 0) in two instructions: vptest against zero (a register the caller keeps)
+  // sets the carry iff v is zero, and sbb adds 1 - carry. (From the intrinsics GCC makes a
+  // zeroing, a setne and an add; stage 1 runs one per block, in a loop of about 27
+  // instructions.)
+  static long count_nonzero(long count, V v, V zero) {
+    __asm__("vptest %1, %2\n\tsbb $-1, %0" : "+r"(count) : "x"(v), "x"(zero) : "cc");
     return count;
   }
   static std::uint64_t nonzero_lanes(V v) {  // bit i: lane i is non-zero

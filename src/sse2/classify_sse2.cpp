@@ -36,7 +36,7 @@ struct O {
   static V zero_lanes(V v) { return _mm_cmpeq_epi8(v, _mm_setzero_si128()); }  // 0xff where 0
   static bool any(V v) { return _mm_movemask_epi8(_mm_cmpeq_epi8(v, _mm_setzero_si128())) != 0xffff; }
   static V keep_nonzero(V m, V v) { return _mm_andnot_si128(_mm_cmpeq_epi8(m, _mm_setzero_si128()), v); }
-  static long count_nonzero(long count, V v) { return count + (any(v) ? 1 : 0); }  // stage 1
+  static long count_nonzero(long count, V v, V) { return count + (any(v) ? 1 : 0); }  // stage 1
   static std::uint64_t nonzero_lanes(V v) {  // bit i: lane i is non-zero
     return ~static_cast<unsigned>(_mm_movemask_epi8(zero_lanes(v))) & 0xffffu;
   }

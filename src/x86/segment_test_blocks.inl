@@ -383,8 +383,9 @@ constexpr bool kZeroInStage1 = O::kLanes >= 32;
 // registers), through a dependent name, so that the kernels with masks, which count their
 // mask's bit instead and have no such operation, still compile the branch they discard.
 template <class Ops = O>
-__attribute__((always_inline)) inline long count_nonzero(long count, typename Ops::V keys) {
-  return Ops::count_nonzero(count, keys);
+__attribute__((always_inline)) inline long count_nonzero(long count, typename Ops::V keys,
+                                                         typename Ops::V zero) {
+  return Ops::count_nonzero(count, keys, zero);
 }
 
 template <int N, int n>
@@ -409,12 +410,15 @@ __attribute__((always_inline)) inline void run_stage_lists(const RowWindow<N>& w
     // entry is tied to the test (after_test: avx2 0.97 to 0.99, sse2 0.89 to 0.96, fourteenth
     // session; in the kernels with masks, 1.00).
     long listed = 0;
+    // one zero register for the stores and the count (a constant, GCC made it again with a
+    // vpxor at each use: avx2 0.994 of the time, avx512 0.99, fourteenth session)
+    const V zero = in_register(O::zero());
     auto list_block = [&](int x, V p, V a, V b, V c, V d) __attribute__((always_inline)) {
-      if constexpr (kZeroInStage1) O::store(out + x, O::zero());  // before stage 3 writes here
+      if constexpr (kZeroInStage1) O::store(out + x, zero);  // before stage 3 writes here
       if constexpr (!O::kMaskCompares) {
         const V keys = cardinal_keys<N, n>(p, a, b, c, d, tv);
         candidate_at[listed] = after_test(x, keys);
-        listed = count_nonzero(listed, keys);
+        listed = count_nonzero(listed, keys, zero);
       } else {
         candidate_at[listed] = x;
         listed += cardinal_lanes<N, n>(p, a, b, c, d, tv) != 0;
