@@ -49,11 +49,11 @@ __attribute__((always_inline)) inline V in_register(V v) {
   return v;
 }
 
-// x, as a value that depends on `test`: a list entry tied to the test that
-// decides whether the list keeps it. The entry's store has the count for its address, and
-// the count waits for the previous block's test; issued before this block's loads in
-// program order (as GCC placed it in stage 1), it held them back. Tied to the test, it goes
-// after it (fourteenth session, docs/kernels-x86.md).
+// x, as a value that depends on `test`: a list entry, or the count it is stored at, tied to
+// the test that decides whether the list keeps it. The entry's store has the count for its
+// address, and the count waits for the previous block's test; issued before this block's
+// loads in program order (as GCC placed it in stage 1), it held them back. Tied to the test,
+// it goes after it (fourteenth session, docs/kernels-x86.md).
 template <class T, class Test>
 __attribute__((always_inline)) inline T after_test(T x, const Test& test) {
   __asm__("" : "+r"(x) : "v"(test));
@@ -181,8 +181,8 @@ __attribute__((always_inline)) inline void cardinal_inputs(const RowWindow<N>& w
 // took 0.90 to 0.94 of the time (ninth session, docs/kernels-x86.md), and avx2's kernel
 // 0.988 once stage 1's count was two instructions (thirteenth session); four times instead
 // of twice, avx2 0.981 to 0.985, avx512 0.979 and 0.984, avx512-vbmi2 0.924 to 0.958
-// (eight times: avx2 0.98 still; fourteenth session). The loop runs at the front end's and the vector pipes' bounds
-// together, so fewer instructions around the test count.
+// (eight times: avx2 0.98 still; fourteenth session). The loop runs at the front end's and
+// the vector pipes' bounds together, so fewer instructions around the test count.
 #define FASTCORNER_X86_PRAGMA(x) _Pragma(#x)
 #define FASTCORNER_X86_UNROLL(n) FASTCORNER_X86_PRAGMA(GCC unroll n)
 #ifndef FASTCORNER_X86_INTERIOR_UNROLL
@@ -407,8 +407,9 @@ __attribute__((always_inline)) inline void run_stage_lists(const RowWindow<N>& w
     // list without a sign extension. Without mask registers the count is
     // O::count_nonzero, two instructions in AVX2 (sse2 0.966 of the kernel's time, avx2
     // 0.97 to 0.99, thirteenth session; the same in stage 2 was slower, avx2 1.04), and the
-    // entry is tied to the test (after_test: avx2 0.97 to 0.99, sse2 0.89 to 0.96, fourteenth
-    // session; in the kernels with masks, 1.00).
+    // entry's store is tied to the test (after_test: avx2 0.97 to 0.99, sse2 0.89 to 0.96,
+    // fourteenth session; in the kernels with masks, 1.00). Through the count rather than the
+    // entry, GCC needs no copy of x: avx2 0.98 to 1.00, sse2 0.99 to 1.00.
     long listed = 0;
     // one zero register for the stores and the count (a constant, GCC made it again with a
     // vpxor at each use: avx2 0.994 of the time, avx512 0.99, fourteenth session)
@@ -417,7 +418,8 @@ __attribute__((always_inline)) inline void run_stage_lists(const RowWindow<N>& w
       if constexpr (kZeroInStage1) O::store(out + x, zero);  // before stage 3 writes here
       if constexpr (!O::kMaskCompares) {
         const V keys = cardinal_keys<N, n>(p, a, b, c, d, tv);
-        candidate_at[listed] = after_test(x, keys);
+        listed = after_test(listed, keys);
+        candidate_at[listed] = x;
         listed = count_nonzero(listed, keys, zero);
       } else {
         candidate_at[listed] = x;
