@@ -436,16 +436,20 @@ __attribute__((always_inline)) inline void run_stage_lists(const RowWindow<N>& w
     if (final_chunk) list_block_at(last);
     const int candidates = static_cast<int>(listed);
     // Stage 2 lists the blocks with a candidate of either polarity, each with its lanes'
-    // polarity (not_dark, stored where its entry is, before the count moves past it). The
-    // entry is tied to the test as in stage 1: GCC otherwise issued its store first in the
-    // block or last, as the source's order happened to lead it, and first, avx2 took 1.13
-    // of the time (fourteenth session).
+    // polarity (not_dark, stored where its entry is, before the count moves past it). Without
+    // mask registers the entry is tied to the test as in stage 1: GCC otherwise issued its
+    // store first in the block or last, as the source's order happened to lead it, and
+    // first, avx2 took 1.13 of the time. In the kernels with masks the tie cost more than it
+    // saved: untied, avx512 0.973, 0.976, 0.940 (fourteenth session).
     int strong = 0;
     for (int i = 0; i < candidates; ++i) {
       const int x = candidate_at[i];
       V polarity;
       const unsigned either = opposite_pairs_candidates<N, n>(w, x, tv, polarity);
-      strong_at[strong] = after_test(x, either);
+      if constexpr (O::kMaskCompares)
+        strong_at[strong] = x;
+      else
+        strong_at[strong] = after_test(x, either);
       O::store(not_dark + W * strong, polarity);
       strong += either;
     }
