@@ -136,9 +136,9 @@ TEST(SuppressStrict, TheKernelsOwnVersionsEqualTheRule) {
 
 // The kernels that mark the steps of their strength rows themselves (KernelEntry::marks_steps)
 // mark exactly those that hold a strength: random images of every content model, every
-// pattern, widths from narrower than a block to three words of marks, odd strides and base
-// offsets. The words past the band start set and must stay so: a kernel writes its own rows'
-// marks only.
+// pattern, widths from narrower than a block to three words of marks (and either side of
+// one word's 4096 pixels), odd strides and base offsets. The words past the band start set
+// and must stay so: a kernel writes its own rows' marks only.
 TEST(SuppressStrict, TheKernelsOwnMarksAreExact) {
   int kernels = 0;
   for (std::size_t i = 0; i < fastcorner::detail::registry_size(); ++i) {
@@ -148,8 +148,11 @@ TEST(SuppressStrict, TheKernelsOwnMarksAreExact) {
     std::mt19937 rng(777);
     for (int round = 0; round < 300; ++round) {
       const int pattern = round % 6;
-      const int w = round % 10 == 0 ? 8000 + static_cast<int>(rng() % 1000)
-                                    : 1 + static_cast<int>(rng() % 700);
+      // widths around 4096 too: up to 64 steps a row's marks are one word (a register in
+      // avx2's stage 3), one pixel more and they are two
+      const int w = round % 10 == 0   ? 8000 + static_cast<int>(rng() % 1000)
+                    : round % 10 == 5 ? 4096 - 40 + static_cast<int>(rng() % 80)
+                                      : 1 + static_cast<int>(rng() % 700);
       const int h = 3 + static_cast<int>(rng() % 14);
       fctest::OwnedImage img = fctest::make_image(w, h, w + static_cast<int>(rng() % 3), rng() % 64);
       fctest::fill(img, static_cast<fctest::Content>(rng() % static_cast<int>(fctest::Content::count)), rng);
