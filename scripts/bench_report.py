@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """bench_report.py: Google Benchmark JSON from fastcorner_bench -> Markdown tables + SVG plot.
 
-Usage: bench_report.py RESULTS.json --markdown docs/benchmarks.md --svg docs/benchmarks.svg
-                       [--command "scripts/bench.sh"] [--note "..."]
+Usage: bench_report.py RESULTS.json --markdown docs/benchmarks.md [--svg docs/benchmarks.svg]
+                       [--command "scripts/bench.sh"] [--note "..."] [--per-frame]
 
 The Markdown file keeps its hand-written prose: only the part between the lines
 "<!-- results:begin -->" and "<!-- results:end -->" is replaced (the file is created with
@@ -132,6 +132,29 @@ def kernel_table(matrix, size):
             v = groups[p].get(s)
             cells.append(fmt(v) + ("*" if (s, p) in mismatched else "") if v is not None else "-")
         lines.append(f"| {s} | " + " | ".join(cells) + " |")
+    return lines
+
+
+def per_frame_table(matrix):
+    """9_16 speed-up over cv::FAST of every kernel measured, one row per frame (--per-frame)."""
+    rows = [r for r in matrix if r["parts"][2] == "9_16" and r["parts"][3] == "nms"]
+    kernels = []
+    for r in rows:  # registry (priority) order
+        if r["parts"][1] not in kernels:
+            kernels.append(r["parts"][1])
+    frames = sorted({(r["parts"][4], r["parts"][5]) for r in rows}, key=lambda f: (f[0], size_key(f[1])))
+    cell = {(r["parts"][1], r["parts"][4], r["parts"][5]): r for r in rows}
+    lines = ["| photograph | size | keypoints | cv::FAST ms | " +
+             " | ".join(f"{k} ms | {k} x" for k in kernels) + " |",
+             "|---|---|---:|---:|" + "---:|---:|" * len(kernels)]
+    for photo, size in frames:
+        some = next(cell[(k, photo, size)] for k in kernels if (k, photo, size) in cell)
+        cells = []
+        for k in kernels:
+            r = cell.get((k, photo, size))
+            cells += [fmt(r["ms"], 3), ratio_cell(r)] if r else ["-", "-"]
+        lines.append(f"| {photo} | {size.replace('-own', ' (own)')} | {some['keypoints']:.0f} | "
+                     f"{fmt(some.get('cv_ms'), 3)} | " + " | ".join(cells) + " |")
     return lines
 
 
@@ -268,9 +291,12 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("json")
     ap.add_argument("--markdown", required=True)
-    ap.add_argument("--svg", required=True)
+    ap.add_argument("--svg", help="the plot (none without it)")
     ap.add_argument("--command", default="scripts/bench.sh")
     ap.add_argument("--note", default="")
+    ap.add_argument("--per-frame", action="store_true",
+                    help="one table of every kernel's 9_16 speed-up per frame, instead of one "
+                         "table of MPix/s per frame size")
     args = ap.parse_args()
     with open(args.json) as f:
         results = json.load(f)
@@ -283,7 +309,7 @@ def main():
 
     md = [BEGIN, "",
           f"Measured {ctx.get('date', '?')} with `{args.command}` "
-          f"(raw results: `out/benchmarks.json`).", "",
+          f"(raw results: `{os.path.relpath(args.json)}`).", "",
           f"- Machine: {cpu.get('Model name', '?')}, {cpu.get('CPU(s)', ctx.get('num_cpus', '?'))} "
           f"logical CPUs ({cpu.get('Core(s) per socket', '?')} cores per socket, "
           f"{cpu.get('Thread(s) per core', '?')} thread per core), "
@@ -312,7 +338,12 @@ def main():
                "fastcorner's pool.", ""]
         md += thread_table(by_family["threads"]) + [""]
     plot_groups, plot_size = {}, ""
-    if "matrix" in by_family:
+    if "matrix" in by_family and args.per_frame:
+        md += ["### Every kernel, frame by frame", "",
+               "9_16, t=20, strict NMS, one thread: each kernel's time and its speed-up over "
+               "cv::FAST in the same iterations (cv::FAST's time from the first kernel's "
+               "case).", ""] + per_frame_table(by_family["matrix"]) + [""]
+    elif "matrix" in by_family:
         sizes = sorted({r["parts"][5] for r in by_family["matrix"]}, key=size_key)
         for size in sizes:
             matrix = [r for r in by_family["matrix"] if r["parts"][5] == size
@@ -343,7 +374,7 @@ def main():
             if "cv_MPix_s" in r:
                 plot_groups[label]["cv::FAST"] = r["cv_MPix_s"]
         plot_size = "each size"
-    if plot_groups:
+    if plot_groups and args.svg:
         svg_name = os.path.relpath(args.svg, os.path.dirname(os.path.abspath(args.markdown)) or ".")
         md += [f"![MPix/s per kernel and photograph]({svg_name})", ""]
         with open(args.svg, "w") as f:
@@ -362,7 +393,8 @@ def main():
         text = (text.rstrip() + "\n\n" if text else "") + block + "\n"
     with open(args.markdown, "w") as f:
         f.write(text)
-    print(f"bench_report.py: wrote {args.markdown} and {args.svg}", file=sys.stderr)
+    print(f"bench_report.py: wrote {args.markdown}" + (f" and {args.svg}" if args.svg else ""),
+          file=sys.stderr)
 
 
 if __name__ == "__main__":
