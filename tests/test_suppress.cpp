@@ -148,8 +148,8 @@ TEST(SuppressStrict, TheKernelsOwnMarksAreExact) {
     std::mt19937 rng(777);
     for (int round = 0; round < 300; ++round) {
       const int pattern = round % 6;
-      // widths around 4096 too: up to 64 steps a row's marks are one word (a register in
-      // avx2's stage 3), one pixel more and they are two
+      // widths around 4096 too: up to 64 steps a row's marks are one word (MarkWriter keeps
+      // it in a register), one pixel more and they are two
       const int w = round % 10 == 0   ? 8000 + static_cast<int>(rng() % 1000)
                     : round % 10 == 5 ? 4096 - 40 + static_cast<int>(rng() % 80)
                                       : 1 + static_cast<int>(rng() % 700);
