@@ -98,6 +98,15 @@ def thread_table(rows):
     return lines
 
 
+def kernels_in_order(rows):
+    """The kernels of matrix rows, each once, in the harness's (registry priority) order."""
+    kernels = []
+    for r in rows:
+        if r["parts"][1] not in kernels:
+            kernels.append(r["parts"][1])
+    return kernels
+
+
 def kernel_groups(matrix):
     """{photo: {series: MPix/s}} from matrix rows, cv::FAST as the median of its samples."""
     groups = {}
@@ -116,11 +125,7 @@ def kernel_groups(matrix):
 def kernel_table(matrix, size):
     groups = kernel_groups(matrix)
     photos = sorted(groups)
-    series = []
-    for r in matrix:  # kernels in registry (priority) order, OpenCV last
-        if r["parts"][1] not in series:
-            series.append(r["parts"][1])
-    series.append("cv::FAST")
+    series = kernels_in_order(matrix) + ["cv::FAST"]  # OpenCV last
     mismatched = {(r["parts"][1], r["parts"][4]) for r in matrix if "cv_ms" in r and r.get("identical") != 1}
     lines = [f"MPix/s at {size}, 9_16, t=20, strict NMS, one thread "
              "(* = keypoints differ from cv::FAST's):", "",
@@ -138,10 +143,7 @@ def kernel_table(matrix, size):
 def per_frame_table(matrix):
     """9_16 speed-up over cv::FAST of every kernel measured, one row per frame (--per-frame)."""
     rows = [r for r in matrix if r["parts"][2] == "9_16" and r["parts"][3] == "nms"]
-    kernels = []
-    for r in rows:  # registry (priority) order
-        if r["parts"][1] not in kernels:
-            kernels.append(r["parts"][1])
+    kernels = kernels_in_order(rows)
     frames = sorted({(r["parts"][4], r["parts"][5]) for r in rows}, key=lambda f: (f[0], size_key(f[1])))
     cell = {(r["parts"][1], r["parts"][4], r["parts"][5]): r for r in rows}
     lines = ["| photograph | size | keypoints | cv::FAST ms | " +
@@ -183,10 +185,7 @@ def bars_table(matrix, baseline):
     """The issues' speed bars from this run: photographs at their own size and 1920x1080."""
     frames = lambda size: size.endswith("-own") or size == "1920x1080"
     rows = [r for r in matrix if frames(r["parts"][5]) and r["parts"][3] == "nms"]
-    kernels = []
-    for r in rows:
-        if r["parts"][1] not in kernels:
-            kernels.append(r["parts"][1])
+    kernels = kernels_in_order(rows)
     # Against avx2 through cv::FAST: each case pairs its kernel with cv::FAST in the same
     # iterations, while two kernels' cases run minutes apart, when a shared machine may be
     # slower or faster. The ratio of their speed-ups cancels that; where either has none
