@@ -82,6 +82,12 @@ MEASURE(compress_zmm, AVX512, "kxnorq %%k0, %%k0, %%k1\n" EIGHT("vpcompressb %%z
 MEASURE(expand_zmm, AVX512, "kxnorq %%k0, %%k0, %%k1\n" EIGHT("vpexpandb %%zmm8, %%zmm1%{%%k1%}%{z%}\n"), "xmm1", "k1")
 MEASURE(max_permb_zmm, AVX512, EIGHT("vpmaxub %%zmm9, %%zmm8, %%zmm1\n vpermb %%zmm9, %%zmm8, %%zmm2\n"), "xmm1", "xmm2")
 MEASURE(max_xor_zmm, AVX512, EIGHT("vpmaxub %%zmm9, %%zmm8, %%zmm1\n vpxord %%zmm9, %%zmm8, %%zmm2\n"), "xmm1", "xmm2")
+MEASURE(valignq_zmm, AVX512, EIGHT("valignq $2, %%zmm9, %%zmm8, %%zmm1\n"), "xmm1")
+MEASURE(subs_alignr_zmm, AVX512, EIGHT("vpsubusb %%zmm9, %%zmm8, %%zmm1\n vpalignr $3, %%zmm9, %%zmm8, %%zmm2\n"), "xmm1", "xmm2")
+MEASURE(subs_cmp_zmm, AVX512, EIGHT("vpsubusb %%zmm9, %%zmm8, %%zmm1\n vpcmpub $6, %%zmm9, %%zmm8, %%k1\n"), "xmm1", "k1")
+MEASURE(subs_max_zmm, AVX512, EIGHT("vpsubusb %%zmm9, %%zmm8, %%zmm1\n vpmaxub %%zmm9, %%zmm8, %%zmm2\n"), "xmm1", "xmm2")
+MEASURE(subs_alignr_ymm, AVX2, EIGHT("vpsubusb %%ymm9, %%ymm8, %%ymm1\n vpalignr $3, %%ymm9, %%ymm8, %%ymm2\n"), "xmm1", "xmm2")
+MEASURE(subs_max_ymm, AVX2, EIGHT("vpsubusb %%ymm9, %%ymm8, %%ymm1\n vpmaxub %%ymm9, %%ymm8, %%ymm2\n"), "xmm1", "xmm2")
 MEASURE(load_zmm, AVX512, EIGHT("vmovdqu64 64(%1), %%zmm1\n"), "xmm1")
 MEASURE(load_zmm_split, AVX512, EIGHT("vmovdqu64 67(%1), %%zmm1\n"), "xmm1")
 
@@ -113,6 +119,8 @@ int main() {
   row("vpcmpeqb ymm", "AVX2 byte compare", cmpeq_ymm(), cycle);
   row("vptest ymm", "AVX2 any-bit test", ptest_ymm(), cycle);
   row("vpmovmskb ymm", "AVX2 byte mask to a register", movemask_ymm(), cycle);
+  row("vpsubusb ymm and vpalignr ymm, alternating", "saturating beside shuffles", subs_alignr_ymm(), cycle, 16);
+  row("vpsubusb ymm and vpmaxub ymm, alternating", "saturating beside min/max", subs_max_ymm(), cycle, 16);
   row("vmovdqu ymm load, inside a cache line", "a 32-byte load", load_ymm(), cycle);
   row("vmovdqu ymm load, across cache lines", "a split 32-byte load", load_ymm_split(), cycle);
   if (!(__builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vbmi") &&
@@ -130,6 +138,10 @@ int main() {
   row("kmovq k -> r64", "a mask to a register", kmov_zmm(), cycle);
   row("kortestq", "any bit of two masks", kortest_zmm(), cycle);
   row("vpalignr zmm", "512-bit byte shift", alignr_zmm(), cycle);
+  row("valignq zmm", "512-bit lane-crossing shift", valignq_zmm(), cycle);
+  row("vpsubusb zmm and vpalignr zmm, alternating", "saturating beside shuffles", subs_alignr_zmm(), cycle, 16);
+  row("vpsubusb zmm and vpcmpub zmm, alternating", "saturating beside compares", subs_cmp_zmm(), cycle, 16);
+  row("vpsubusb zmm and vpmaxub zmm, alternating", "saturating beside min/max", subs_max_zmm(), cycle, 16);
   row("vpermb zmm", "byte permute (VBMI)", permb_zmm(), cycle);
   row("vpermt2b zmm", "two-table byte permute", permt2b_zmm(), cycle);
   row("vpcompressb zmm {z}", "byte compress (VBMI2)", compress_zmm(), cycle);
