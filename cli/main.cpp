@@ -55,7 +55,7 @@ int run_kernels() {
                   k.supported ? "yes" : "no", k.active ? "*" : "", k.description);
     table += line;
   }
-  table += std::string("auto picks: ") + dispatch.active_kernel + "\n";
+  table += std::string("auto picks: ") + dispatch.active_kernel + " (" + dispatch.basis + ")\n";
   if (dispatch.requested[0] != '\0') {
     table += std::string("FASTCORNER_KERNEL=") + dispatch.requested + ": " +
              (dispatch.fallback_reason[0] != '\0' ? std::string("not honoured: ") + dispatch.fallback_reason

@@ -196,22 +196,34 @@ const KernelEntry kRegistry[] = {
 };
 constexpr std::size_t kRegistrySize = sizeof(kRegistry) / sizeof(kRegistry[0]);
 
-const KernelEntry* best_usable() {
+constexpr const char* kByPriority = "the first kernel of the priority list that this CPU runs";
+constexpr const char* kByAmdRule =
+    "AMD CPU with AVX-512: avx512 ahead of the priority list, measured faster than "
+    "avx512-vbmi2 and avx2 on Zen 5";
+constexpr const char* kByEnvironment = "forced by FASTCORNER_KERNEL";
+
+// The best usable kernel, and the rule that chose it (AutoChoice::basis).
+const KernelEntry* best_usable(const char*& basis) {
   // On AMD CPUs with AVX-512 avx512 comes first: on the Zen 5 this project measures, 512-bit
   // byte min/max issue on four ports and a byte compress or expand takes about five cycles,
   // and avx512 measured 1.15 of avx2's speed against avx512-vbmi2's 1.01 (9_16; ahead on 7_12
   // and 5_8 too; docs/kernels-x86.md, twelfth session). The table's order is the Xeon's.
   if (cpu_features().amd) {
     const KernelEntry* k = find_kernel("avx512");
-    if (k != nullptr && k->auto_eligible && usable(*k)) return k;
+    if (k != nullptr && k->auto_eligible && usable(*k)) {
+      basis = kByAmdRule;
+      return k;
+    }
   }
+  basis = kByPriority;
   for (const KernelEntry& k : kRegistry)
     if (k.auto_eligible && usable(k)) return &k;
   return nullptr;  // unreachable: scalar is always usable
 }
 
 AutoChoice choose() {
-  AutoChoice c{best_usable(), "", ""};
+  AutoChoice c{nullptr, "", "", ""};
+  c.kernel = best_usable(c.basis);
   const char* env = std::getenv("FASTCORNER_KERNEL");
   if (env == nullptr || env[0] == '\0' || std::strcmp(env, "auto") == 0) {
     if (env != nullptr) c.requested = env;
@@ -228,7 +240,7 @@ AutoChoice choose() {
     c.fallback_reason = "FASTCORNER_KERNEL names a kernel this CPU cannot run; "
                         "using the best supported one";
   else
-    c.kernel = k;
+    c.kernel = k, c.basis = kByEnvironment;
   return c;
 }
 

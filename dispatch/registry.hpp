@@ -32,11 +32,12 @@ const KernelEntry* find_kernel(const char* name) noexcept;
 inline bool usable(const KernelEntry& k) { return k.classify != nullptr && k.supported(); }
 
 // The kernel "auto" means, chosen once (thread-safe): the first usable auto-eligible
-// entry, or the one FASTCORNER_KERNEL names if it is usable.
+// entry (on AMD CPUs avx512 first), or the one FASTCORNER_KERNEL names if it is usable.
 struct AutoChoice {
   const KernelEntry* kernel;
   const char* requested;        // FASTCORNER_KERNEL or ""
   const char* fallback_reason;  // "" when honoured or not requested
+  const char* basis;            // which rule chose `kernel` (never empty)
 };
 const AutoChoice& auto_choice() noexcept;
 

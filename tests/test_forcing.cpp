@@ -56,6 +56,13 @@ TEST(ForcedByEnvironment, UsableKernelRunsOthersFallBackWithAReason) {
   const bool honoured = named != nullptr && fastcorner::detail::usable(*named);
   const char* expected = honoured ? named->name : best_auto_kernel()->name;
   EXPECT_STREQ(d.active_kernel, expected) << "FASTCORNER_KERNEL='" << requested << "'";
+  // The basis names the rule that chose: the variable, the AMD rule, or the list's order.
+  ASSERT_NE(d.basis, nullptr);
+  const std::string basis = d.basis;
+  const bool amd_rule = !honoured && std::string(expected) == "avx512" &&
+                        fastcorner::detail::cpu_features().amd;
+  const char* rule = honoured ? "FASTCORNER_KERNEL" : amd_rule ? "AMD CPU" : "priority list";
+  EXPECT_NE(basis.find(rule), std::string::npos) << basis;
   if (honoured || requested.empty() || requested == "auto") {
     EXPECT_STREQ(d.fallback_reason, "");
   } else {

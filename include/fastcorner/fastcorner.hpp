@@ -123,12 +123,16 @@ struct KernelInfo {
 std::size_t kernel_count() noexcept;
 KernelInfo kernel_info(std::size_t index) noexcept;
 
-// What "auto" means in this process: the kernel chosen, and, when FASTCORNER_KERNEL named
-// a kernel that could not be used, the reason it was not honoured ("" otherwise).
+// What "auto" means in this process: the kernel chosen, the rule that chose it, and, when
+// FASTCORNER_KERNEL named a kernel that could not be used, the reason it was not honoured
+// ("" otherwise).
 struct DispatchInfo {
   const char* active_kernel;
   const char* requested;        // value of FASTCORNER_KERNEL, or "" if unset
   const char* fallback_reason;  // "" when the request (if any) was honoured
+  // "forced by FASTCORNER_KERNEL", "the first kernel of the priority list that this CPU
+  // runs", or the AMD rule (avx512 first on AMD CPUs with AVX-512): never empty.
+  const char* basis;
 };
 DispatchInfo dispatch_info() noexcept;
 

@@ -38,7 +38,7 @@ KernelInfo kernel_info(std::size_t index) noexcept {
 
 DispatchInfo dispatch_info() noexcept {
   const detail::AutoChoice& c = detail::auto_choice();
-  return DispatchInfo{c.kernel->name, c.requested, c.fallback_reason};
+  return DispatchInfo{c.kernel->name, c.requested, c.fallback_reason, c.basis};
 }
 
 const char* version() noexcept { return FASTCORNER_VERSION_STRING; }
