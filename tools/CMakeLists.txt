@@ -1,5 +1,6 @@
 # Developer tools: the decision-tree trainer, the ring-count table, the repeatability
-# evaluation and the whole-detector loop. None of them is part of the library.
+# evaluation, the whole-detector loop and the stages' pass rates. None of them is part of
+# the library.
 
 # The trainer must build even when the generated trees in src/tree/ are missing or broken
 # (it is what regenerates them), so it does not link libfastcorner: it takes only the
@@ -34,6 +35,11 @@ if(TARGET fastcorner_imageio)
   target_include_directories(detector_loop PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(detector_loop PRIVATE FASTCORNER_BENCH_IMAGEIO)
   target_link_libraries(detector_loop PRIVATE fastcorner fastcorner_imageio)
+  # How often each stage's test passes per block, per frame (a model, not a timing).
+  add_executable(stage_rates stage_rates.cpp ${PROJECT_SOURCE_DIR}/bench/photographs.cpp)
+  target_include_directories(stage_rates PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(stage_rates PRIVATE FASTCORNER_BENCH_IMAGEIO)
+  target_link_libraries(stage_rates PRIVATE fastcorner fastcorner_imageio)
 endif()
 
 # The repeatability evaluation needs Eigen; OpenCV (FAST and Harris for comparison) is optional.
