@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# ARM cross builds under qemu-user: the whole suite on aarch64 and on armv7 with NEON, and
-# the same armv7 binaries on an emulated CPU without NEON (scalar must pass, NEON reported
-# unsupported).
+# ARM cross builds under qemu-user: the whole suite (but for the x86 kernels' cases) on
+# aarch64 and on armv7 with NEON, and the same armv7 binaries on an emulated CPU without
+# NEON (scalar must pass, NEON reported unsupported).
 #
 # Budget: emulation is ~10x slower than native, so the suite runs with
 # FASTCORNER_TEST_SCALE=0.05 (500 random images per pattern and kernel instead of 10,000;
@@ -24,11 +24,16 @@ full_neon() {
   echo "== 40-cross: neon vs reference, 10,000 images per pattern on $2: passed"
 }
 
-scripts/cross-test.sh aarch64 build-cross-aarch64
+# The suite's cases of the x86 kernels (600 of 1,100: every kernel-parameterised test, for
+# each of the ten) are left out of the ARM runs: they are not compiled there and would only
+# skip, each in a qemu process of its own (about a minute of the two runs). The forcing
+# tests, which check that FASTCORNER_KERNEL=avx2 falls back on ARM, still run.
+x86_cases='/(sse2|avx2|avx512|avx512_vbmi2|xsimd_sse2|xsimd_avx2|xsimd_avx512|hwy_sse4|hwy_avx2|hwy_avx3)([^_a-z0-9]|$)'
+CROSS_CTEST_ARGS="-E $x86_cases" scripts/cross-test.sh aarch64 build-cross-aarch64
 full_neon qemu-aarch64 aarch64-linux-gnu build-cross-aarch64
 echo "== 40-cross: aarch64 done ($(( $(date +%s) - start )) s)"
-# armv7: the whole suite too (the x86 kernels' cases skip at once).
-scripts/cross-test.sh armv7 build-cross-armv7
+# armv7: the whole suite too, but for the x86 kernels' cases.
+CROSS_CTEST_ARGS="-E $x86_cases" scripts/cross-test.sh armv7 build-cross-armv7
 full_neon qemu-arm arm-linux-gnueabihf build-cross-armv7
 echo "== 40-cross: armv7 done ($(( $(date +%s) - start )) s)"
 # On the CPU without NEON the kernels that must run are scalar and reference; the NEON ones
