@@ -239,8 +239,10 @@ AutoChoice choose() {
   else if (!k->supported())
     c.fallback_reason = "FASTCORNER_KERNEL names a kernel this CPU cannot run; "
                         "using the best supported one";
-  else
-    c.kernel = k, c.basis = kByEnvironment;
+  else {
+    c.kernel = k;
+    c.basis = kByEnvironment;
+  }
   return c;
 }
 
