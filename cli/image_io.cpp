@@ -127,18 +127,19 @@ bool read_whole_file(const std::string& path, FileBytes& file, std::string& erro
   return true;
 }
 
-// ---- binary PGM (P5) -------------------------------------------------------------------
+// ---- binary PGM (P5) and PPM (P6) ------------------------------------------------------
 
 bool is_pnm_space(std::uint8_t c) {
   return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f';
 }
 
-// A cursor over the PGM header: whitespace and '#' comments (to the end of the line)
-// separate the fields.
+// A cursor over a PGM or PPM header (`kind` names it in messages): whitespace and '#'
+// comments (to the end of the line) separate the fields.
 struct HeaderReader {
   const std::uint8_t* bytes;
   std::size_t size;
   std::size_t pos;
+  const char* kind;
 
   // Skips at least one separator (whitespace or comment). False at the end of the data.
   bool skip_separators(bool& skipped_any) {
@@ -161,11 +162,11 @@ struct HeaderReader {
   bool read_field(const char* name, std::uint64_t& value, std::string& error) {
     bool separated = false;
     if (!skip_separators(separated)) {
-      error = std::string("truncated PGM header (the ") + name + " is missing)";
+      error = std::string("truncated ") + kind + " header (the " + name + " is missing)";
       return false;
     }
     if (!separated || bytes[pos] < '0' || bytes[pos] > '9') {
-      error = std::string("corrupt PGM header: expected the ") + name + " as a decimal number";
+      error = std::string("corrupt ") + kind + " header: expected the " + name + " as a decimal number";
       return false;
     }
     value = 0;
@@ -175,45 +176,58 @@ struct HeaderReader {
       ++pos;
     }
     if (pos == size) {
-      error = std::string("truncated PGM header (nothing after the ") + name + ")";
+      error = std::string("truncated ") + kind + " header (nothing after the " + name + ")";
       return false;
     }
     return true;
   }
 };
 
-bool parse_pgm(const std::uint8_t* bytes, std::size_t size, GrayImage& out, std::string& error) {
-  HeaderReader header{bytes, size, 2};
+// Binary PGM (channels 1) or PPM (channels 3, converted with gray_from_rgb). PPM has its own
+// parser too since the sixteenth session: stb_image 2.27 overflowed a signed int on a long
+// width (tests/fuzz/fuzz_decode.cpp found it).
+bool parse_pnm(const std::uint8_t* bytes, std::size_t size, int channels, GrayImage& out,
+               std::string& error) {
+  const char* kind = channels == 1 ? "PGM" : "PPM";
+  HeaderReader header{bytes, size, 2, kind};
   std::uint64_t width = 0, height = 0, maxval = 0;
   if (!header.read_field("width", width, error) || !header.read_field("height", height, error) ||
       !header.read_field("maxval", maxval, error))
     return false;
   if (maxval == 0 || maxval > 65535) {
-    error = "corrupt PGM header: maxval " + to_text(maxval) + " is outside 1..65535";
+    error = std::string("corrupt ") + kind + " header: maxval " + to_text(maxval) +
+            " is outside 1..65535";
     return false;
   }
   if (maxval > 255) {
-    error = "16-bit PGM (maxval " + to_text(maxval) + ") is not supported, only maxval 1..255";
+    error = std::string("16-bit ") + kind + " (maxval " + to_text(maxval) +
+            ") is not supported, only maxval 1..255";
     return false;
   }
   // Exactly one whitespace character ends the header; the raster starts right after it.
   if (!is_pnm_space(bytes[header.pos])) {
-    error = "corrupt PGM header: no whitespace after the maxval";
+    error = std::string("corrupt ") + kind + " header: no whitespace after the maxval";
     return false;
   }
   std::size_t raster = header.pos + 1;
-  if (!size_is_acceptable(width, height, "PGM", error)) return false;
-  std::uint64_t needed = width * height;
+  if (!size_is_acceptable(width, height, kind, error)) return false;
+  std::uint64_t needed = width * height * static_cast<std::uint64_t>(channels);
   std::uint64_t present = size - raster;
   if (present < needed) {
-    error = "truncated PGM: pixel data has " + to_text(present) + " of " + to_text(needed) +
-            " bytes";
+    error = std::string("truncated ") + kind + ": pixel data has " + to_text(present) + " of " +
+            to_text(needed) + " bytes";
     return false;
   }
   if (!out.allocate(static_cast<int>(width), static_cast<int>(height), error)) return false;
   // Samples are taken as stored for every maxval up to 255 (no rescaling): a pixel's value
   // is its byte, which is what other PGM readers (OpenCV, Netpbm's raw mode) report too.
-  std::memcpy(out.data(), bytes + raster, static_cast<std::size_t>(needed));
+  const std::uint8_t* in = bytes + raster;
+  if (channels == 1) {
+    std::memcpy(out.data(), in, static_cast<std::size_t>(needed));
+  } else {
+    const std::size_t count = static_cast<std::size_t>(width * height);
+    for (std::size_t i = 0; i < count; ++i, in += 3) out.data()[i] = gray_from_rgb(in[0], in[1], in[2]);
+  }
   return true;
 }
 
@@ -245,9 +259,104 @@ const char* format_name(Format f) {
   }
 }
 
+// stb_image 2.27 (Debian 12's libstb-dev) builds a JPEG Huffman table from the 16 code
+// counts of a DHT segment without checking that they add up to 256 at most, and then writes
+// past the table's 257 code lengths and 256 values (fixed upstream in 2.28): a hostile JPEG
+// corrupts memory. Found by tests/fuzz/fuzz_decode.cpp. So every DHT table stb would read is
+// checked first, walking the markers as stb does: segments by their lengths, entropy-coded
+// data byte by byte to the next marker (FF 00 is a stuffed byte, FF D0..D7 a restart).
+bool jpeg_huffman_tables_fit(const std::uint8_t* b, std::size_t size, std::string& error) {
+  auto at = [b, size](std::size_t i) -> unsigned { return i < size ? b[i] : 0u; };  // stb reads 0 past the end
+  std::size_t i = 2;  // after SOI
+  while (i + 1 < size) {
+    if (b[i] != 0xff) {
+      ++i;
+      continue;
+    }
+    const unsigned m = b[i + 1];
+    if (m == 0xff) {  // fill
+      ++i;
+      continue;
+    }
+    if (m == 0x00 || m == 0x01 || (m >= 0xd0 && m <= 0xd7)) {  // no length
+      i += 2;
+      continue;
+    }
+    if (m == 0xd9) break;  // EOI
+    const std::size_t length = at(i + 2) << 8 | at(i + 3);
+    if (m == 0xc4) {  // DHT: tables of 1 + 16 + n bytes while the segment lasts
+      for (std::size_t t = i + 4; t < i + 2 + length;) {
+        std::size_t n = 0;
+        for (std::size_t k = 1; k <= 16; ++k) n += at(t + k);
+        if (n > 256) {
+          error = "corrupt JPEG (a Huffman table of " + to_text(n) + " codes; at most 256)";
+          return false;
+        }
+        t += 17 + n;
+      }
+    }
+    if (length < 2) break;  // stb stops there too
+    i += 2 + length;
+  }
+  return true;
+}
+
+// stb_image reads a BMP's missing rows as zeros: a truncated file decoded as an image, and
+// 236 bytes declaring 12 x 16,348,940 pixels took 5 s (found by tests/fuzz/fuzz_decode.cpp).
+// An uncompressed raster (BI_RGB, BI_BITFIELDS: the kinds stb reads) must be in the file.
+bool bmp_raster_fits(const std::uint8_t* b, std::size_t size, std::string& error) {
+  auto le = [b, size](std::size_t at, int bytes) -> std::uint64_t {
+    std::uint64_t v = 0;
+    for (int k = bytes - 1; k >= 0; --k) v = v << 8 | (at + k < size ? b[at + k] : 0u);
+    return v;
+  };
+  if (size < 30) return true;  // stb finds the header short
+  const std::uint64_t offset = le(10, 4), header = le(14, 4);
+  std::uint64_t width, height, bpp, compression = 0;
+  if (header == 12) {  // OS/2 BITMAPCOREHEADER: 16-bit sizes
+    width = le(18, 2), height = le(20, 2), bpp = le(24, 2);
+  } else {
+    width = le(18, 4), bpp = le(28, 2), compression = le(30, 4);
+    const std::int64_t h = static_cast<std::int32_t>(le(22, 4));  // negative: top-down
+    height = static_cast<std::uint64_t>(h < 0 ? -h : h);
+  }
+  if (compression != 0 && compression != 3 && compression != 6) return true;  // stb decides
+  if (width == 0 || height == 0 || width > 0x7fffffff || bpp == 0 || bpp > 32) return true;
+  const std::uint64_t row = (width * bpp + 31) / 32 * 4;
+  const std::uint64_t needed = row * height;
+  const std::uint64_t present = offset < size ? size - offset : 0;
+  if (present < needed) {
+    error = "truncated BMP: pixel data has " + to_text(present) + " of " + to_text(needed) + " bytes";
+    return false;
+  }
+  return true;
+}
+
+// stb_image grows its buffer to a PNG chunk's declared length before it reads the chunk, so
+// a few bytes declaring a 2 GiB IDAT made it allocate 2 GiB (found by
+// tests/fuzz/fuzz_decode.cpp). Every chunk up to IEND must lie inside the file.
+bool png_chunks_fit(const std::uint8_t* b, std::size_t size, std::string& error) {
+  std::size_t at = 8;  // after the signature
+  while (at + 8 <= size) {
+    const std::uint64_t length = std::uint64_t{b[at]} << 24 | std::uint64_t{b[at + 1]} << 16 |
+                                 std::uint64_t{b[at + 2]} << 8 | b[at + 3];
+    if (length + 12 > size - at) {
+      error = "truncated or corrupt PNG (a chunk of " + to_text(length) + " bytes with " +
+              to_text(size - at - 8) + " left in the file)";
+      return false;
+    }
+    if (std::memcmp(b + at + 4, "IEND", 4) == 0) break;
+    at += 12 + static_cast<std::size_t>(length);
+  }
+  return true;
+}
+
 bool decode_with_stb(const std::uint8_t* bytes, std::size_t size, Format format, GrayImage& out,
                      std::string& error) {
   const std::string name = format_name(format);
+  if (format == Format::jpeg && !jpeg_huffman_tables_fit(bytes, size, error)) return false;
+  if (format == Format::bmp && !bmp_raster_fits(bytes, size, error)) return false;
+  if (format == Format::png && !png_chunks_fit(bytes, size, error)) return false;
   // PNG's size is at a fixed place (IHDR, bytes 16..23); check it here so the message gives
   // the dimensions (stb refuses such files too, but its info call loses the reason).
   if (format == Format::png && size >= 24 && std::memcmp(bytes + 12, "IHDR", 4) == 0) {
@@ -376,7 +485,8 @@ bool decode_gray(const std::uint8_t* bytes, std::size_t size, GrayImage& out,
     return false;
   }
   switch (Format format = sniff(bytes, size)) {
-    case Format::pgm: return parse_pgm(bytes, size, out, error);
+    case Format::pgm: return parse_pnm(bytes, size, 1, out, error);
+    case Format::ppm: return parse_pnm(bytes, size, 3, out, error);
     case Format::ascii_pgm:
       error = "ASCII PGM (P2) is not supported; convert it to binary PGM (P5)";
       return false;

@@ -1,7 +1,8 @@
 // Image input and output for the command-line program, the tests and the tools (never the
-// library itself): binary PGM read by its own exact parser, PNG/JPEG/PPM/BMP decoded by
-// stb_image, colour converted to gray with BT.601 weights in exact integer arithmetic, and
-// PGM/PNG writers that replace the destination atomically (temporary file, then rename).
+// library itself): binary PGM and PPM read by its own exact parser, PNG/JPEG/BMP decoded by
+// stb_image (JPEG's Huffman tables checked first), colour converted to gray with BT.601
+// weights in exact integer arithmetic, and PGM/PNG writers that replace the destination
+// atomically (temporary file, then rename).
 //
 // Every function is noexcept and reports failure as `false` plus a one-line reason in
 // `error` (the reason only; the caller adds the file name). Pixel buffers are allocated
@@ -41,8 +42,8 @@ constexpr std::uint8_t gray_from_rgb(std::uint8_t r, std::uint8_t g, std::uint8_
 }
 
 // Reads an image file as gray. Formats are recognised by their magic bytes, not by the
-// file name: binary PGM (P5, maxval 1..255, bytes as stored), PNG, JPEG, binary PPM (P6),
-// BMP. Alpha is ignored; 16-bit PNG is reduced to 8 bits by stb_image.
+// file name: binary PGM (P5, maxval 1..255, bytes as stored), binary PPM (P6, the same, then
+// BT.601), PNG, JPEG, BMP. Alpha is ignored; 16-bit PNG is reduced to 8 bits by stb_image.
 bool load_gray(const std::string& path, GrayImage& out, std::string& error) noexcept;
 
 // The same from bytes in memory.

@@ -286,3 +286,71 @@ TEST(GrayImageAllocate, RejectsInvalidAndHugeSizes) {
 }
 
 }  // namespace
+
+// Hostile inputs the decoder fuzzer (tests/fuzz/fuzz_decode.cpp) found against stb_image
+// 2.27: each is refused with a reason, and nothing is decoded.
+TEST_F(ImageIo, JpegHuffmanTableOfMoreThan256CodesIsRefused) {
+  // SOI, then a DHT segment whose 16 counts add up to 16 * 17 = 272 codes (stb 2.27 wrote
+  // past its 257 code lengths there), then EOI.
+  std::string jpeg = "\xff\xd8\xff\xc4";
+  const std::size_t length = 2 + 17 + 272;
+  jpeg += static_cast<char>(length >> 8);
+  jpeg += static_cast<char>(length & 0xff);
+  jpeg += '\x00';  // class 0, table 0
+  jpeg += std::string(16, '\x11');
+  jpeg += std::string(272, '\x01');
+  jpeg += "\xff\xd9";
+  expect_error(write("dht.jpg", jpeg), "Huffman table of 272 codes");
+}
+
+TEST_F(ImageIo, PpmIsParsedLikePgm) {
+  expect_error(write("long.ppm", "P6 " + std::string(80, '7') + " 1 255\n"), "too large");
+  expect_error(write("t.ppm", "P6 2 2 255\nabc"), "truncated PPM");
+  expect_error(write("h.ppm", "P6 2 x 255\nabc"), "corrupt PPM header");
+  expect_error(write("m.ppm", "P6 1 1 256\nabcdef"), "16-bit PPM");
+  GrayImage image;
+  std::string error;
+  // Samples as stored below maxval 255 too, then BT.601; data after the raster is ignored.
+  ASSERT_TRUE(fastcorner::io::load_gray(write("s.ppm", "P6 1 1 15\n\x0f\x0f\x0fjunk"), image, error))
+      << error;
+  EXPECT_EQ(image.data()[0], 15);
+}
+
+// A 2x2 24-bit BMP (BI_RGB, bottom-up rows padded to 4 bytes), cut short: stb_image 2.27 read
+// the missing rows as zeros and returned an image; fastcorner refuses it.
+TEST_F(ImageIo, BmpDecodesAndATruncatedOneIsRefused) {
+  auto le32 = [](std::uint32_t v) {
+    std::string s(4, '\0');
+    for (int k = 0; k < 4; ++k) s[k] = static_cast<char>(v >> (8 * k));
+    return s;
+  };
+  const std::string rows =  // bottom row first, BGR: blue, white | red, green
+      std::string("\xff\x00\x00\xff\xff\xff\x00\x00", 8) + std::string("\x00\x00\xff\x00\xff\x00\x00\x00", 8);
+  std::string bmp = "BM" + le32(54 + 16) + le32(0) + le32(54) + le32(40) + le32(2) + le32(2) +
+                    std::string("\x01\x00\x18\x00", 4) + le32(0) + le32(16) + le32(2835) +
+                    le32(2835) + le32(0) + le32(0) + rows;
+  ASSERT_EQ(bmp.size(), 70u);
+  GrayImage image;
+  std::string error;
+  ASSERT_TRUE(fastcorner::io::load_gray(write("ok.bmp", bmp), image, error)) << error;
+  ASSERT_EQ(image.width, 2);
+  ASSERT_EQ(image.height, 2);
+  EXPECT_EQ(image.data()[0], 76);   // red
+  EXPECT_EQ(image.data()[1], 150);  // green
+  EXPECT_EQ(image.data()[2], 29);   // blue
+  EXPECT_EQ(image.data()[3], 255);  // white
+  expect_error(write("cut.bmp", bmp.substr(0, 60)), "truncated BMP: pixel data has 6 of 16 bytes");
+  // A few bytes that declare 12 x 16,348,940 pixels (the fuzzer's case: 5 s in stb).
+  std::string tall = bmp.substr(0, 54) + std::string(182, '\x79');
+  tall.replace(18, 8, le32(12) + le32(16348940));
+  expect_error(write("tall.bmp", tall), "truncated BMP");
+}
+
+// A PNG chunk that declares more bytes than the file holds: stb_image 2.27 allocated its
+// declared size (2 GiB in the fuzzer's case) before reading it; fastcorner refuses it first.
+TEST_F(ImageIo, PngChunkLongerThanTheFileIsRefused) {
+  const std::string png = read_file(std::string(FASTCORNER_DATA_DIR) + "/camera.png");
+  ASSERT_GT(png.size(), 100u);
+  std::string idat = png.substr(0, 33) + std::string("\x7f\xff\xff\xf0IDAT", 8) + std::string(64, 'x');
+  expect_error(write("long.png", idat), "a chunk of 2147483632 bytes with 64 left");
+}

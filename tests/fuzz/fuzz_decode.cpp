@@ -1,0 +1,58 @@
+// libFuzzer target: the image reader the CLI, the tests and the tools use
+// (fastcorner::io::decode_gray, cli/image_io.cpp: fastcorner's own binary PGM parser, and
+// stb_image for PNG, JPEG, BMP and PPM) on arbitrary bytes, under AddressSanitizer and UBSan
+// (tests/fuzz/build.sh). Whatever the bytes, it must return, and:
+// - on failure, give a reason and leave no image behind (nothing half-decoded escapes);
+// - on success, give an image of a valid size within kMaxPixels whose every pixel can be
+//   read (ASan checks the reads), and no reason.
+// A binary PGM that decodes is also checked against the bytes: its pixels must be a run of
+// the input's bytes, as stored (the parser never rescales).
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "image_io.hpp"
+
+namespace {
+
+volatile unsigned sink;  // every pixel is read into it, so ASan sees each read
+
+[[noreturn]] void fail(const char* what) {
+  std::fprintf(stderr, "fuzz_decode: %s\n", what);
+  std::abort();
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  fastcorner::io::GrayImage image;
+  std::string error;
+  const bool ok = fastcorner::io::decode_gray(data, size, image, error);
+  if (!ok) {
+    if (error.empty()) fail("failed without a reason");
+    if (image.data() != nullptr || image.width != 0 || image.height != 0)
+      fail("failed but left an image behind");
+    return 0;
+  }
+  if (!error.empty()) fail("succeeded with a reason");
+  if (image.width <= 0 || image.height <= 0 || image.data() == nullptr) fail("empty image");
+  const std::uint64_t pixels = std::uint64_t(image.width) * std::uint64_t(image.height);
+  if (pixels > fastcorner::io::kMaxPixels) fail("image above kMaxPixels");
+  unsigned sum = 0;
+  for (std::uint64_t i = 0; i < pixels; ++i) sum += image.data()[i];
+  sink = sum;
+  // A binary PGM's raster follows its header: the pixels are bytes of the input, in order.
+  if (size >= 2 && data[0] == 'P' && data[1] == '5') {
+    if (pixels > size) fail("PGM with more pixels than bytes");
+    bool found = false;  // the raster starts where the header ends
+    for (std::size_t start = 0; start + pixels <= size && !found; ++start) {
+      std::size_t k = 0;
+      while (k < pixels && data[start + k] == image.data()[k]) ++k;
+      found = k == pixels;
+    }
+    if (!found) fail("PGM pixels are not the file's bytes");
+  }
+  return 0;
+}
