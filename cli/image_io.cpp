@@ -322,8 +322,9 @@ bool bmp_raster_fits(const std::uint8_t* b, std::size_t size, std::string& error
   }
   if (compression != 0 && compression != 3 && compression != 6) return true;  // stb decides
   if (width == 0 || height == 0 || width > 0x7fffffff || bpp == 0 || bpp > 32) return true;
-  const std::uint64_t row = (width * bpp + 31) / 32 * 4;
-  const std::uint64_t needed = row * height;
+  const std::uint64_t row = (width * bpp + 31) / 32 * 4;  // 4 .. 2^34
+  const std::uint64_t all_ones = ~std::uint64_t{0};
+  const std::uint64_t needed = height > all_ones / row ? all_ones : row * height;
   const std::uint64_t present = offset < size ? size - offset : 0;
   if (present < needed) {
     error = "truncated BMP: pixel data has " + to_text(present) + " of " + to_text(needed) + " bytes";
