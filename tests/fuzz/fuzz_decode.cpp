@@ -1,7 +1,7 @@
 // libFuzzer target: the image reader the CLI, the tests and the tools use
-// (fastcorner::io::decode_gray, cli/image_io.cpp: fastcorner's own binary PGM parser, and
-// stb_image for PNG, JPEG, BMP and PPM) on arbitrary bytes, under AddressSanitizer and UBSan
-// (tests/fuzz/build.sh). Whatever the bytes, it must return, and:
+// (fastcorner::io::decode_gray, cli/image_io.cpp: fastcorner's own binary PGM and PPM
+// parser, and its checks of PNG, JPEG and BMP files before stb_image decodes them) on
+// arbitrary bytes, under AddressSanitizer and UBSan (tests/fuzz/build.sh). Whatever the bytes, it must return, and:
 // - on failure, give a reason and leave no image behind (nothing half-decoded escapes);
 // - on success, give an image of a valid size within kMaxPixels whose every pixel can be
 //   read (ASan checks the reads), and no reason.
