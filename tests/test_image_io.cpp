@@ -285,8 +285,6 @@ TEST(GrayImageAllocate, RejectsInvalidAndHugeSizes) {
   EXPECT_NE(image.data(), nullptr);
 }
 
-}  // namespace
-
 // Hostile inputs the decoder fuzzer (tests/fuzz/fuzz_decode.cpp) found against stb_image
 // 2.27: each is refused with a reason, and nothing is decoded.
 TEST_F(ImageIo, JpegHuffmanTableOfMoreThan256CodesIsRefused) {
@@ -354,3 +352,5 @@ TEST_F(ImageIo, PngChunkLongerThanTheFileIsRefused) {
   std::string idat = png.substr(0, 33) + std::string("\x7f\xff\xff\xf0IDAT", 8) + std::string(64, 'x');
   expect_error(write("long.png", idat), "a chunk of 2147483632 bytes with 64 left");
 }
+
+}  // namespace
