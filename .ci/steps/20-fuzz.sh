@@ -12,23 +12,22 @@ start=$(date +%s)
 scripts/install-deps.sh core fuzz
 tests/fuzz/build.sh build-fuzz
 echo "== 20-fuzz: built in $(( $(date +%s) - start )) s"
-corpus=$(mktemp -d)
-trap 'rm -rf "$corpus"' EXIT
-cp tests/fuzz/corpus/* "$corpus"/
+# fuzz NAME SEED_DIR SECONDS REPORT_LINES: runs build-fuzz/NAME from a copy of SEED_DIR
+# (build-fuzz/NAME.corpus, made afresh, so the committed seeds stay as they are), its log in
+# build-fuzz/NAME.log with libFuzzer's progress lines hidden (the report, or the final stats,
+# shown); returns the fuzzer's exit status.
+fuzz() {
+  local corpus="build-fuzz/$1.corpus" status=0
+  rm -rf "$corpus" && mkdir "$corpus" && cp "$2"/* "$corpus"/ || return 1
+  "build-fuzz/$1" -max_total_time="$3" -max_len=4096 -timeout=30 -rss_limit_mb=2048 \
+    -print_final_stats=1 -artifact_prefix=build-fuzz/ "$corpus" > "build-fuzz/$1.log" 2>&1 || status=$?
+  grep -vE '^#[0-9]+[[:space:]]+(NEW|REDUCE|pulse|INITED|RELOAD)' "build-fuzz/$1.log" | tail -"$4"
+  return "$status"
+}
 status=0
-build-fuzz/fuzz_kernels -max_total_time="${FUZZ_SECONDS:-50}" -max_len=4096 -timeout=30 \
-  -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix=build-fuzz/ "$corpus" \
-  > build-fuzz/fuzz.log 2>&1 || status=$?
-# libFuzzer's progress lines hidden; the report (or the final stats) shown.
-grep -vE '^#[0-9]+[[:space:]]+(NEW|REDUCE|pulse|INITED|RELOAD)' build-fuzz/fuzz.log | tail -60
+fuzz fuzz_kernels tests/fuzz/corpus "${FUZZ_SECONDS:-50}" 60 || status=$?
 echo "== 20-fuzz: kernels done in $(( $(date +%s) - start )) s, fuzzer exit status $status"
-decode_corpus=$(mktemp -d)
-trap 'rm -rf "$corpus" "$decode_corpus"' EXIT
-cp tests/fuzz/decode_corpus/* "$decode_corpus"/
 decode_status=0
-build-fuzz/fuzz_decode -max_total_time="${FUZZ_DECODE_SECONDS:-30}" -max_len=4096 -timeout=30 \
-  -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix=build-fuzz/ "$decode_corpus" \
-  > build-fuzz/fuzz_decode.log 2>&1 || decode_status=$?
-grep -vE '^#[0-9]+[[:space:]]+(NEW|REDUCE|pulse|INITED|RELOAD)' build-fuzz/fuzz_decode.log | tail -40
+fuzz fuzz_decode tests/fuzz/decode_corpus "${FUZZ_DECODE_SECONDS:-30}" 40 || decode_status=$?
 echo "== 20-fuzz: done in $(( $(date +%s) - start )) s, decoder fuzzer exit status $decode_status"
 [ "$status" -eq 0 ] && [ "$decode_status" -eq 0 ]
