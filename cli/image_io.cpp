@@ -333,14 +333,19 @@ bool bmp_raster_fits(const std::uint8_t* b, std::size_t size, std::string& error
   return true;
 }
 
+// The big-endian 32-bit number at b + at (PNG's lengths and sizes); the caller checks the room.
+std::uint64_t read_be32(const std::uint8_t* b, std::size_t at) {
+  return std::uint64_t{b[at]} << 24 | std::uint64_t{b[at + 1]} << 16 |
+         std::uint64_t{b[at + 2]} << 8 | b[at + 3];
+}
+
 // stb_image grows its buffer to a PNG chunk's declared length before it reads the chunk, so
 // a few bytes declaring a 2 GiB IDAT made it allocate 2 GiB (found by
 // tests/fuzz/fuzz_decode.cpp). Every chunk up to IEND must lie inside the file.
 bool png_chunks_fit(const std::uint8_t* b, std::size_t size, std::string& error) {
   std::size_t at = 8;  // after the signature
   while (at + 8 <= size) {
-    const std::uint64_t length = std::uint64_t{b[at]} << 24 | std::uint64_t{b[at + 1]} << 16 |
-                                 std::uint64_t{b[at + 2]} << 8 | b[at + 3];
+    const std::uint64_t length = read_be32(b, at);
     if (length + 12 > size - at) {
       error = "truncated or corrupt PNG (a chunk of " + to_text(length) + " bytes with " +
               to_text(size - at - 8) + " left in the file)";
@@ -361,11 +366,7 @@ bool decode_with_stb(const std::uint8_t* bytes, std::size_t size, Format format,
   // PNG's size is at a fixed place (IHDR, bytes 16..23); check it here so the message gives
   // the dimensions (stb refuses such files too, but its info call loses the reason).
   if (format == Format::png && size >= 24 && std::memcmp(bytes + 12, "IHDR", 4) == 0) {
-    auto be32 = [bytes](std::size_t at) {
-      return (std::uint64_t{bytes[at]} << 24) | (std::uint64_t{bytes[at + 1]} << 16) |
-             (std::uint64_t{bytes[at + 2]} << 8) | std::uint64_t{bytes[at + 3]};
-    };
-    const std::uint64_t w = be32(16), h = be32(20);
+    const std::uint64_t w = read_be32(bytes, 16), h = read_be32(bytes, 20);
     if (w != 0 && h != 0 && !size_is_acceptable(w, h, "PNG", error)) return false;
   }
   int width = 0, height = 0, channels = 0;

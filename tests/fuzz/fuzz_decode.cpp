@@ -1,7 +1,8 @@
 // libFuzzer target: the image reader the CLI, the tests and the tools use
 // (fastcorner::io::decode_gray, cli/image_io.cpp: fastcorner's own binary PGM and PPM
 // parser, and its checks of PNG, JPEG and BMP files before stb_image decodes them) on
-// arbitrary bytes, under AddressSanitizer and UBSan (tests/fuzz/build.sh). Whatever the bytes, it must return, and:
+// arbitrary bytes, under AddressSanitizer and UBSan (tests/fuzz/build.sh). Whatever the
+// bytes, it must return, and:
 // - on failure, give a reason and leave no image behind (nothing half-decoded escapes);
 // - on success, give an image of a valid size within kMaxPixels whose every pixel can be
 //   read (ASan checks the reads), and no reason.
@@ -46,7 +47,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // A binary PGM's raster follows its header: the pixels are bytes of the input, in order.
   if (size >= 2 && data[0] == 'P' && data[1] == '5') {
     if (pixels > size) fail("PGM with more pixels than bytes");
-    bool found = false;  // the raster starts where the header ends
+    bool found = false;  // somewhere after the header: every start is tried
     for (std::size_t start = 0; start + pixels <= size && !found; ++start) {
       std::size_t k = 0;
       while (k < pixels && data[start + k] == image.data()[k]) ++k;
