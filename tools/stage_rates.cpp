@@ -17,9 +17,11 @@
 // - vert: stage 1 from the vertical pair alone, (x0 or x8) brighter or darker: no pixel
 //         beside the centre, so no shifts;
 // - diag: stage 1 and pairs (2, 10) and (6, 14) too (a stage between 1 and 2);
-// - tile: the blocks of 4-row tiles that a test per tile lets through: some row's pixel
-//         could pass stage 1 given the column's largest and smallest centre over the
-//         tile's rows and ring pixel over the rows above and below (x +- 3 beside).
+// - tileR: the blocks of R-row tiles (R = 2, 3, 4) that a test per tile lets through: some
+//         row's pixel could pass stage 1 given the column's largest and smallest centre
+//         over the tile's rows and ring pixel over the rows above and below (x +- 3
+//         beside). For R = 3 the rows above and below are the groups of three next to the
+//         tile's own, so each group's extremes serve three tiles.
 // The model's corners are checked against the detector's (Nms::none) on every frame: the
 // tool fails if they differ.
 #include <algorithm>
@@ -40,7 +42,7 @@ using Ring = fastcorner::detail::Circle<16>;
 struct Counts {
   long blocks = 0, s1 = 0, s2 = 0, corner = 0, s2_lanes = 0, one_polarity = 0, vert = 0, diag = 0;
   long corner_pixels = 0;  // checked against the detector's count (main)
-  long tiles = 0, tile_pass = 0;
+  long tiles[5] = {}, tile_pass[5] = {};  // by the tile's rows R (2, 3, 4)
 };
 
 bool is_corner(const int* r, int p, int t) {
@@ -100,10 +102,10 @@ void count_blocks(const fastcorner_bench::Frame& f, int W, int t, Counts& c) {
     }
 }
 
-// The 4-row tile test: per column, the centres' largest and smallest over rows y0 .. y0 + 3
+// The R-row tile test: per column, the centres' largest and smallest over rows y0 .. y0 + R - 1
 // and the vertical ring pixels' over the rows 3 above and below them.
-void count_tiles(const fastcorner_bench::Frame& f, int W, int t, Counts& c) {
-  const int w = f.width, h = f.height, R = 4;
+void count_tiles(const fastcorner_bench::Frame& f, int W, int t, int R, Counts& c) {
+  const int w = f.width, h = f.height;
   const std::uint8_t* img = f.pixels.data();
   std::vector<int> p_max(w), p_min(w), v_max(w), v_min(w);
   for (int y0 = 3; y0 + R <= h - 3; y0 += R) {
@@ -125,10 +127,14 @@ void count_tiles(const fastcorner_bench::Frame& f, int W, int t, Counts& c) {
         const int dark_key = std::max(v_min[x], std::min(p_min[x - 3], p_min[x + 3]));
         pass = bright_key > p_min[x] + t || dark_key < p_max[x] - t;
       }
-      ++c.tiles;
-      c.tile_pass += pass;
+      ++c.tiles[R];
+      c.tile_pass[R] += pass;
     }
   }
+}
+
+double rate(const Counts& c, int R) {
+  return c.tiles[R] != 0 ? static_cast<double>(c.tile_pass[R]) / c.tiles[R] : 0.0;
 }
 
 }  // namespace
@@ -151,8 +157,8 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::printf("9_16, t = %d: fractions of W-pixel blocks (the columns: tools/stage_rates.cpp)\n\n", t);
-  std::printf("| frame | W | s1 | s2 | corner | lanes/s2 | one-pol | vert | diag | tile |\n");
-  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  std::printf("| frame | W | s1 | s2 | corner | lanes/s2 | one-pol | vert | diag | tile2 | tile3 | tile4 |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   fastcorner::Detector detector;
   fastcorner::Options raw;  // every corner, to check the model against
   raw.threshold = t;
@@ -162,7 +168,7 @@ int main(int argc, char** argv) {
     for (const fastcorner_bench::Frame& f : frames) {
       Counts c;
       count_blocks(f, W, t, c);
-      count_tiles(f, W, t, c);
+      for (int R : {2, 3, 4}) count_tiles(f, W, t, R, c);
       // The model's blocks stop short of the right edge; its corners there must be the
       // detector's.
       const fastcorner::Result r = detector.detect(f.view(), raw, corners);
@@ -174,11 +180,11 @@ int main(int argc, char** argv) {
         return 1;
       }
       const double b = static_cast<double>(c.blocks);
-      std::printf("| %s %s | %d | %.3f | %.3f | %.3f | %.1f | %.2f | %.3f | %.3f | %.3f |\n",
+      std::printf("| %s %s | %d | %.3f | %.3f | %.3f | %.1f | %.2f | %.3f | %.3f | %.3f | %.3f | %.3f |\n",
                   f.photo.c_str(), f.size.c_str(), W, c.s1 / b, c.s2 / b, c.corner / b,
                   c.s2 != 0 ? static_cast<double>(c.s2_lanes) / c.s2 : 0.0,
                   c.s2 != 0 ? static_cast<double>(c.one_polarity) / c.s2 : 0.0, c.vert / b,
-                  c.diag / b, c.tiles != 0 ? static_cast<double>(c.tile_pass) / c.tiles : 0.0);
+                  c.diag / b, rate(c, 2), rate(c, 3), rate(c, 4));
     }
   return 0;
 }
