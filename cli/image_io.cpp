@@ -259,13 +259,19 @@ const char* format_name(Format f) {
   }
 }
 
-// stb_image 2.27 (Debian 12's libstb-dev) builds a JPEG Huffman table from the 16 code
-// counts of a DHT segment without checking that they add up to 256 at most, and then writes
-// past the table's 257 code lengths and 256 values (fixed upstream in 2.28): a hostile JPEG
-// corrupts memory. Found by tests/fuzz/fuzz_decode.cpp. So every DHT table stb would read is
-// checked first, walking the markers as stb does: segments by their lengths, entropy-coded
-// data byte by byte to the next marker (FF 00 is a stuffed byte, FF D0..D7 a restart).
-bool jpeg_huffman_tables_fit(const std::uint8_t* b, std::size_t size, std::string& error) {
+// Two things stb_image 2.27 (Debian 12's libstb-dev) does not check in a JPEG, checked
+// first here, walking the markers as stb does: segments by their lengths, entropy-coded data
+// byte by byte to the next marker (FF 00 is a stuffed byte, FF D0..D7 a restart).
+// - A DHT segment's 16 code counts may add up to more than 256, and stb then writes past
+//   the table's 257 code lengths and 256 values (fixed upstream in 2.28): a hostile JPEG
+//   corrupts memory. Found by tests/fuzz/fuzz_decode.cpp.
+// - The frame's size is not held to the data: stb reads zeros past the end of the coded
+//   data, so 72 KB of a 548x342 photograph with its frame header set to 16000x16000 decoded
+//   as a 256-megapixel image (10 s, 1.1 GB, four million keypoints of garbage). Every 8x8
+//   block of the luma (or only) component takes at least one bit of Huffman-coded data (its
+//   DC code, in the first scan that holds it; stb reads no arithmetic coding), so a frame
+//   of more blocks than 8 per byte of the file cannot be in it.
+bool jpeg_segments_fit(const std::uint8_t* b, std::size_t size, std::string& error) {
   auto at = [b, size](std::size_t i) -> unsigned { return i < size ? b[i] : 0u; };  // stb reads 0 past the end
   std::size_t i = 2;  // after SOI
   while (i + 1 < size) {
@@ -284,6 +290,15 @@ bool jpeg_huffman_tables_fit(const std::uint8_t* b, std::size_t size, std::strin
     }
     if (m == 0xd9) break;  // EOI
     const std::size_t length = at(i + 2) << 8 | at(i + 3);
+    if (m == 0xc0 || m == 0xc1 || m == 0xc2) {  // SOF: precision, height, width
+      const std::uint64_t height = at(i + 5) << 8 | at(i + 6), width = at(i + 7) << 8 | at(i + 8);
+      const std::uint64_t blocks = (width + 7) / 8 * ((height + 7) / 8);
+      if (blocks > 8 * static_cast<std::uint64_t>(size)) {
+        error = "corrupt JPEG (its frame of " + to_text(width) + "x" + to_text(height) +
+                " pixels needs more data than its " + to_text(size) + " bytes hold)";
+        return false;
+      }
+    }
     if (m == 0xc4) {  // DHT: tables of 1 + 16 + n bytes while the segment lasts
       for (std::size_t t = i + 4; t < i + 2 + length;) {
         std::size_t n = 0;
@@ -360,7 +375,7 @@ bool png_chunks_fit(const std::uint8_t* b, std::size_t size, std::string& error)
 bool decode_with_stb(const std::uint8_t* bytes, std::size_t size, Format format, GrayImage& out,
                      std::string& error) {
   const std::string name = format_name(format);
-  if (format == Format::jpeg && !jpeg_huffman_tables_fit(bytes, size, error)) return false;
+  if (format == Format::jpeg && !jpeg_segments_fit(bytes, size, error)) return false;
   if (format == Format::bmp && !bmp_raster_fits(bytes, size, error)) return false;
   if (format == Format::png && !png_chunks_fit(bytes, size, error)) return false;
   // PNG's size is at a fixed place (IHDR, bytes 16..23); check it here so the message gives

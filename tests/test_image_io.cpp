@@ -301,6 +301,35 @@ TEST_F(ImageIo, JpegHuffmanTableOfMoreThan256CodesIsRefused) {
   expect_error(write("dht.jpg", jpeg), "Huffman table of 272 codes");
 }
 
+TEST_F(ImageIo, JpegFrameLargerThanItsDataCanHoldIsRefused) {
+  // The decoder fuzzer's 12x9 seed, as it is and with its frame header (SOF0) declaring
+  // 4000x4000 pixels: 250,000 blocks, which its 737 bytes cannot code. stb 2.27 decoded
+  // such files, reading zeros past the data (a 16000x16000 one for 10 s).
+  std::string jpeg = read_file(std::string(FASTCORNER_DATA_DIR) + "/../tests/fuzz/decode_corpus/gray.jpg");
+  ASSERT_EQ(jpeg.size(), 737u);
+  GrayImage image;
+  std::string error;
+  ASSERT_TRUE(fastcorner::io::load_gray(write("gray.jpg", jpeg), image, error)) << error;
+  EXPECT_EQ(image.width, 12);
+  EXPECT_EQ(image.height, 9);
+  std::size_t sof = jpeg.find("\xff\xc0");
+  ASSERT_NE(sof, std::string::npos);
+  ASSERT_EQ(static_cast<unsigned char>(jpeg[sof + 5]), 0u);  // height 9
+  ASSERT_EQ(static_cast<unsigned char>(jpeg[sof + 6]), 9u);
+  jpeg[sof + 5] = '\x0f', jpeg[sof + 6] = '\xa0';  // 4000
+  jpeg[sof + 7] = '\x0f', jpeg[sof + 8] = '\xa0';
+  expect_error(write("big.jpg", jpeg), "frame of 4000x4000 pixels needs more data than its 737 bytes");
+  // 8 blocks per byte of the file is the most that is let through: 5,896 blocks here
+  // (a frame of 536x704 = 67 x 88 blocks, stb's to judge).
+  jpeg[sof + 5] = '\x02', jpeg[sof + 6] = '\xc0';  // height 704
+  jpeg[sof + 7] = '\x02', jpeg[sof + 8] = '\x18';  // width 536
+  GrayImage judged;
+  if (!fastcorner::io::load_gray(write("edge.jpg", jpeg), judged, error))
+    EXPECT_EQ(error.find("needs more data"), std::string::npos) << error;
+  jpeg[sof + 5] = '\x02', jpeg[sof + 6] = '\xc8';  // height 712: 67 x 89 blocks, one row more
+  expect_error(write("over.jpg", jpeg), "needs more data");
+}
+
 TEST_F(ImageIo, PpmIsParsedLikePgm) {
   expect_error(write("long.ppm", "P6 " + std::string(80, '7') + " 1 255\n"), "too large");
   expect_error(write("t.ppm", "P6 2 2 255\nabc"), "truncated PPM");
