@@ -327,15 +327,20 @@ bool bmp_raster_fits(const std::uint8_t* b, std::size_t size, std::string& error
   };
   if (size < 30) return true;  // stb finds the header short
   const std::uint64_t offset = le(10, 4), header = le(14, 4);
-  std::uint64_t width, height, bpp, compression = 0;
+  std::uint64_t width, height, bpp;
+  std::int32_t compression = 0;
   if (header == 12) {  // OS/2 BITMAPCOREHEADER: 16-bit sizes
     width = le(18, 2), height = le(20, 2), bpp = le(24, 2);
   } else {
-    width = le(18, 4), bpp = le(28, 2), compression = le(30, 4);
+    width = le(18, 4), bpp = le(28, 2);
+    // a signed int, as stb reads it: it refuses RLE (1, 2) and 4 and up, and reads every
+    // other value, negative ones too, as an uncompressed raster (the fuzzer found 0xb9ffffff
+    // with 134,144 x 3,074 pixels in 70 bytes taking 12 s)
+    compression = static_cast<std::int32_t>(le(30, 4));
     const std::int64_t h = static_cast<std::int32_t>(le(22, 4));  // negative: top-down
     height = static_cast<std::uint64_t>(h < 0 ? -h : h);
   }
-  if (compression != 0 && compression != 3 && compression != 6) return true;  // stb decides
+  if (compression == 1 || compression == 2 || compression >= 4) return true;  // stb refuses
   if (width == 0 || height == 0 || width > 0x7fffffff || bpp == 0 || bpp > 32) return true;
   const std::uint64_t row = (width * bpp + 31) / 32 * 4;  // 4 .. 2^34
   const std::uint64_t all_ones = ~std::uint64_t{0};

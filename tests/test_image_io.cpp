@@ -371,6 +371,16 @@ TEST_F(ImageIo, BmpDecodesAndATruncatedOneIsRefused) {
   std::string tall = bmp.substr(0, 54) + std::string(182, '\x79');
   tall.replace(18, 8, le32(12) + le32(16348940));
   expect_error(write("tall.bmp", tall), "truncated BMP");
+  // A compression field stb reads as a negative int, and so as no compression at all: 134,144
+  // x 3,074 pixels in 70 bytes (the fuzzer's case: 12 s in stb under ASan).
+  std::string odd = bmp;
+  odd.replace(18, 8, le32(134144) + le32(3074));
+  odd.replace(30, 4, le32(0xb9ffffffu));
+  expect_error(write("odd.bmp", odd), "truncated BMP");
+  // RLE (1) stb refuses itself, with its own reason.
+  std::string rle = bmp;
+  rle.replace(30, 4, le32(1));
+  expect_error(write("rle.bmp", rle), "RLE");
 }
 
 // A PNG chunk that declares more bytes than the file holds: stb_image 2.27 allocated its
