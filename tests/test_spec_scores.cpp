@@ -138,6 +138,27 @@ TEST_P(ScoreTest, AllScoresMatchTheOracleOnNoise) {
         }
 }
 
+// The SAD sums in saturating bytes (src/core/sad_score.cpp) at the thresholds where p + t
+// passes 255 or p - t falls below 0, on noise with a third of its pixels 0 or 255, and a
+// width that leaves a tail after the 16-pixel groups.
+TEST_P(ScoreTest, SadMatchesTheOracleAtExtremeThresholds) {
+  Canvas img(53, 29, 0);
+  unsigned s = 7;
+  for (auto& px : img.pixels) {
+    s = s * 1103515245u + 12345u;
+    const unsigned r = s >> 16;
+    px = static_cast<std::uint8_t>(r % 3 == 0 ? 0 : r % 3 == 1 ? 255 : (r >> 2) & 0xff);
+  }
+  for (const Circle& c : kCircles)
+    for (Comparison cmp : {Comparison::strict, Comparison::inclusive})
+      for (int t : {0, 1, 2, 100, 200, 253, 254, 255}) {
+        if (cmp == Comparison::inclusive && t == 0) continue;  // inclusive thresholds are 1..255
+        SCOPED_TRACE(std::string(c.name) + " t=" + std::to_string(t));
+        const Options o = options(c.pattern, t, cmp, Score::sad, Nms::none);
+        SPEC_EXPECT_KEYPOINTS(detect(img.view(), o, kernel()), oracle_detect(img.view(), o));
+      }
+}
+
 SPEC_INSTANTIATE_FOR_ALL_KERNELS(ScoreTest);
 
 }  // namespace
