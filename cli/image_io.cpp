@@ -273,6 +273,7 @@ const char* format_name(Format f) {
 //   of more blocks than 8 per byte of the file cannot be in it.
 bool jpeg_segments_fit(const std::uint8_t* b, std::size_t size, std::string& error) {
   auto at = [b, size](std::size_t i) -> unsigned { return i < size ? b[i] : 0u; };  // stb reads 0 past the end
+  auto be16 = [&at](std::size_t i) -> std::size_t { return at(i) << 8 | at(i + 1); };
   std::size_t i = 2;  // after SOI
   while (i + 1 < size) {
     if (b[i] != 0xff) {
@@ -289,9 +290,9 @@ bool jpeg_segments_fit(const std::uint8_t* b, std::size_t size, std::string& err
       continue;
     }
     if (m == 0xd9) break;  // EOI
-    const std::size_t length = at(i + 2) << 8 | at(i + 3);
+    const std::size_t length = be16(i + 2);
     if (m == 0xc0 || m == 0xc1 || m == 0xc2) {  // SOF: precision, height, width
-      const std::uint64_t height = at(i + 5) << 8 | at(i + 6), width = at(i + 7) << 8 | at(i + 8);
+      const std::uint64_t height = be16(i + 5), width = be16(i + 7);
       const std::uint64_t blocks = (width + 7) / 8 * ((height + 7) / 8);
       if (blocks > 8 * static_cast<std::uint64_t>(size)) {
         error = "corrupt JPEG (its frame of " + to_text(width) + "x" + to_text(height) +
@@ -318,7 +319,8 @@ bool jpeg_segments_fit(const std::uint8_t* b, std::size_t size, std::string& err
 
 // stb_image reads a BMP's missing rows as zeros: a truncated file decoded as an image, and
 // 236 bytes declaring 12 x 16,348,940 pixels took 5 s (found by tests/fuzz/fuzz_decode.cpp).
-// An uncompressed raster (BI_RGB, BI_BITFIELDS: the kinds stb reads) must be in the file.
+// A raster stb reads as uncompressed (BI_RGB, BI_BITFIELDS, and the values below) must be in
+// the file.
 bool bmp_raster_fits(const std::uint8_t* b, std::size_t size, std::string& error) {
   auto le = [b, size](std::size_t at, int bytes) -> std::uint64_t {
     std::uint64_t v = 0;

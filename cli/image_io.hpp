@@ -1,8 +1,9 @@
 // Image input and output for the command-line program, the tests and the tools (never the
 // library itself): binary PGM and PPM read by its own exact parser, PNG/JPEG/BMP decoded by
-// stb_image (JPEG's Huffman tables checked first), colour converted to gray with BT.601
-// weights in exact integer arithmetic, and PGM/PNG writers that replace the destination
-// atomically (temporary file, then rename).
+// stb_image (each file's structure checked first: JPEG's Huffman tables and frame size,
+// PNG's chunks, BMP's raster), colour converted to gray with BT.601 weights in exact integer
+// arithmetic, and PGM/PNG writers that replace the destination atomically (temporary file,
+// then rename).
 //
 // Every function is noexcept and reports failure as `false` plus a one-line reason in
 // `error` (the reason only; the caller adds the file name). Pixel buffers are allocated

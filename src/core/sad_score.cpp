@@ -26,6 +26,12 @@ int sad_of(const std::uint8_t* at, const std::ptrdiff_t* offset, int ring, int t
   return bright > dark ? bright : dark;
 }
 
+// The score stored for one pixel: its SAD where it is a corner, else 0.
+std::uint16_t sad_or_zero(const std::uint8_t* at, std::uint8_t strength, const std::ptrdiff_t* offset,
+                          int ring, int t) {
+  return static_cast<std::uint16_t>(strength != 0 ? sad_of(at, offset, ring, t) : 0);
+}
+
 #if defined(__SSE2__)
 // The same for the 16 pixels [at, at + 16), in unsigned bytes: max(v - p - t, 0) is
 // subs(v, p + t) and max(p - v - t, 0) is subs(p - t, v), with p + t and p - t saturated
@@ -82,14 +88,10 @@ void sad_scores_row(const BandJob& job, int y, const std::uint8_t* strength, int
 #if defined(__SSE2__)
     sad_of_16(row + x, strength + x, offset, ring, job.t_strict, term_offset, sad + x);
 #else
-    for (int i = x; i < x + 16; ++i) {
-      const int score = sad_of(row + i, offset, ring, t);
-      sad[i] = static_cast<std::uint16_t>(strength[i] != 0 ? score : 0);
-    }
+    for (int i = x; i < x + 16; ++i) sad[i] = sad_or_zero(row + i, strength[i], offset, ring, t);
 #endif
   }
-  for (; x < x_end; ++x)
-    sad[x] = static_cast<std::uint16_t>(strength[x] != 0 ? sad_of(row + x, offset, ring, t) : 0);
+  for (; x < x_end; ++x) sad[x] = sad_or_zero(row + x, strength[x], offset, ring, t);
 }
 
 }  // namespace detail
