@@ -153,14 +153,18 @@ Status run_rows(Workspace& ws, const KernelEntry& kernel, const ImageView& image
   const int steps = static_cast<int>(map_stride / 64);
   const std::ptrdiff_t mark_stride = steps / 64 + 1;
   const std::size_t mark_words = default_rule ? static_cast<std::size_t>(kMapRows * mark_stride) : 0;
-  if (!ws.reserve(cells + 2 * kPad, sad ? cells : 0, mark_words)) return Status::out_of_memory;
+  // The SAD rows likewise have 16 zero scores before and after them: NMS reads one score
+  // left of x = 0 and up to 9 past the row's last word.
+  constexpr std::ptrdiff_t kSadPad = 16;
+  if (!ws.reserve(cells + 2 * kPad, sad ? cells + 2 * kSadPad : 0, mark_words)) return Status::out_of_memory;
   std::memset(ws.strength.get(), 0, cells + 2 * kPad);
   std::uint8_t* const map = ws.strength.get() + kPad;
-  if (sad) std::memset(ws.sad.get(), 0, cells * sizeof(std::uint16_t));
+  std::uint16_t* const sad_map = sad ? ws.sad.get() + kSadPad : nullptr;
+  if (sad) std::memset(ws.sad.get(), 0, (cells + 2 * kSadPad) * sizeof(std::uint16_t));
   if (default_rule) std::memset(ws.marks.get(), 0, mark_words * sizeof(std::uint64_t));
   int strip = cls_begin;  // first row of the strip in the buffer
   auto map_row = [&](int y) { return map + (y - strip + 2) * map_stride; };
-  auto sad_row = [&](int y) { return ws.sad.get() + (y - strip + 2) * map_stride; };
+  auto sad_row = [&](int y) { return sad_map + (y - strip + 2) * map_stride; };
   auto marks_row = [&](int y) { return ws.marks.get() + (y - strip + 2) * mark_stride; };
 
   const int offset = inclusive ? 0 : 1;
@@ -217,7 +221,7 @@ Status run_rows(Workspace& ws, const KernelEntry& kernel, const ImageView& image
     const int e = std::min(s + kStripRows, cls_end);
     if (s != cls_begin) {  // carry rows s - 2 and s - 1 to the top of the buffer
       std::memcpy(map, map_row(s - 2), 2 * map_stride);
-      if (sad) std::memcpy(ws.sad.get(), sad_row(s - 2), 2 * map_stride * sizeof(std::uint16_t));
+      if (sad) std::memcpy(sad_map, sad_row(s - 2), 2 * map_stride * sizeof(std::uint16_t));
       if (default_rule)
         std::memcpy(ws.marks.get(), marks_row(s - 2), 2 * mark_stride * sizeof(std::uint64_t));
     }

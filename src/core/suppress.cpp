@@ -92,6 +92,92 @@ inline bool stretch_is_zero(const std::uint8_t* p) {
 #endif
 }
 
+// Does the corner at c of the row survive the rule (every rule but the default one)? The
+// scalar form of survivors_16, and the rule as the SPEC states it.
+inline bool survives(const SuppressRows& rows, const SuppressRule& rule, int c) {
+  if (rule.nms == Nms::none) return true;
+  int value, above, below, left, right;
+  if (rule.score == Score::sad) {
+    const std::uint16_t *su = rows.sad[0], *sc = rows.sad[1], *sd = rows.sad[2];
+    value = sc[c];
+    above = max3(su[c - 1], su[c], su[c + 1]);
+    below = max3(sd[c - 1], sd[c], sd[c + 1]);
+    left = sc[c - 1];
+    right = sc[c + 1];
+  } else {
+    // Threshold scores: s = strength - offset for corners, 0 otherwise. Subtracting
+    // (saturating at 0) is monotone, so the largest neighbour score comes from the largest
+    // neighbour strength.
+    const std::uint8_t *up = rows.strength[0], *cur = rows.strength[1], *down = rows.strength[2];
+    auto score = [&rule](int strength) { return strength > rule.offset ? strength - rule.offset : 0; };
+    value = cur[c] - rule.offset;
+    above = score(max3(up[c - 1], up[c], up[c + 1]));
+    below = score(max3(down[c - 1], down[c], down[c + 1]));
+    left = score(cur[c - 1]);
+    right = score(cur[c + 1]);
+  }
+  // strict: greater than all eight; asymmetric: >= the row above and the left neighbour,
+  // > the right neighbour and the row below.
+  if (rule.nms == Nms::strict) return value > max3(above, below, left > right ? left : right);
+  return (value >= (above > left ? above : left)) & (value > (below > right ? below : right));
+}
+
+// The survivors among the 16 pixels [x, x + 16) of the row under `rule` (not the default
+// one): bit i for x + i. Reads the strength rows over [x - 1, x + 17) and, with SAD scores,
+// the SAD rows likewise.
+#if defined(__SSE2__)
+// SAD scores are at most 16 * 255, so signed 16-bit max and compares are exact.
+inline __m128i sad_survivors_8(const SuppressRows& rows, Nms nms, int x) {
+  auto sads = [x, &rows](int r, int dx) {
+    return _mm_loadu_si128(reinterpret_cast<const __m128i*>(rows.sad[r] + x + dx));
+  };
+  const __m128i above = _mm_max_epi16(_mm_max_epi16(sads(0, -1), sads(0, 0)), sads(0, 1));
+  const __m128i below = _mm_max_epi16(_mm_max_epi16(sads(2, -1), sads(2, 0)), sads(2, 1));
+  const __m128i value = sads(1, 0), left = sads(1, -1), right = sads(1, 1);
+  if (nms == Nms::strict)
+    return _mm_cmpgt_epi16(value, _mm_max_epi16(_mm_max_epi16(above, below), _mm_max_epi16(left, right)));
+  const __m128i before = _mm_max_epi16(above, left), after = _mm_max_epi16(below, right);
+  return _mm_andnot_si128(_mm_cmpgt_epi16(before, value), _mm_cmpgt_epi16(value, after));
+}
+inline unsigned survivors_16(const SuppressRows& rows, const SuppressRule& rule, int x) {
+  const __m128i zero = _mm_setzero_si128();
+  auto bytes = [x, &rows](int r, int dx) {
+    return _mm_loadu_si128(reinterpret_cast<const __m128i*>(rows.strength[r] + x + dx));
+  };
+  const __m128i strength = bytes(1, 0);
+  const unsigned corners = ~static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(strength, zero))) & 0xffffu;
+  if (rule.nms == Nms::none) return corners;
+  __m128i keep;  // 0xff in the bytes of the pixels that survive
+  if (rule.score == Score::sad) {
+    keep = _mm_packs_epi16(sad_survivors_8(rows, rule.nms, x), sad_survivors_8(rows, rule.nms, x + 8));
+  } else {
+    // With r a neighbour's strength, score > sat(r - offset) iff strength > max(r, offset)
+    // (both sides saturate at offset), so the scores themselves are never formed; and a > b
+    // iff sat(a - b) != 0.
+    const __m128i offset = _mm_set1_epi8(static_cast<char>(rule.offset));
+    const __m128i above = _mm_max_epu8(_mm_max_epu8(bytes(0, -1), bytes(0, 0)), bytes(0, 1));
+    const __m128i below = _mm_max_epu8(_mm_max_epu8(bytes(2, -1), bytes(2, 0)), bytes(2, 1));
+    const __m128i left = _mm_max_epu8(bytes(1, -1), offset), right = _mm_max_epu8(bytes(1, 1), offset);
+    auto not_greater = [zero](__m128i a, __m128i b) { return _mm_cmpeq_epi8(_mm_subs_epu8(a, b), zero); };
+    if (rule.nms == Nms::strict) {
+      const __m128i rival = _mm_max_epu8(_mm_max_epu8(above, below), _mm_max_epu8(left, right));
+      keep = _mm_cmpeq_epi8(not_greater(strength, rival), zero);
+    } else {
+      const __m128i before = _mm_max_epu8(above, left), after = _mm_max_epu8(below, right);
+      keep = _mm_andnot_si128(not_greater(strength, after), not_greater(before, strength));
+    }
+  }
+  return corners & static_cast<unsigned>(_mm_movemask_epi8(keep));
+}
+#else
+inline unsigned survivors_16(const SuppressRows& rows, const SuppressRule& rule, int x) {
+  unsigned keep = 0;
+  for (int i = 0; i < 16; ++i)
+    if (rows.strength[1][x + i] != 0) keep |= static_cast<unsigned>(survives(rows, rule, x + i)) << i;
+  return keep;
+}
+#endif
+
 }  // namespace
 
 // The default rule, threshold score with strict NMS, on the listed 64-pixel steps, 16
@@ -159,79 +245,27 @@ StrictNms default_strict_nms() noexcept {
 
 int suppress_span(const SuppressRows& rows, const SuppressRule& rule, int x_begin, int x_end,
                   std::int32_t* xs, std::int32_t* scores) noexcept {
-  const std::uint8_t* up = rows.strength[0];
   const std::uint8_t* cur = rows.strength[1];
-  const std::uint8_t* down = rows.strength[2];
+  const std::uint16_t* sad = rows.sad[1];
+  const bool zero_scores = rule.nms == Nms::none && rule.score == Score::none;
   int n = 0;
-  // Whole 64-byte stretches are tested with one OR of eight words (fully unrolled: most of
-  // the map is zero), then the words of a non-zero stretch one by one.
-  std::uint64_t words[8];
-  int count = 0;
-  for (int x = x_begin; x < x_end; x += 8 * count) {
+  // A whole 64-byte stretch is tested with one OR (most of the map is zero); a stretch with
+  // a corner gets its pixels' verdicts 16 at a time, without a branch, and only its
+  // survivors are visited. (A test per word of eight mispredicted on the photographs.)
+  for (int x = x_begin; x < x_end; x += 64) {
+    std::uint64_t keep = 0;
     if (x + 64 <= x_end) {
-      count = 8;
       if (stretch_is_zero(cur + x)) continue;
-      for (int i = 0; i < 8; ++i) words[i] = load_word(cur + x + 8 * i);
-    } else {
-      words[0] = load_word(cur + x);
-      count = 1;
+      for (int h = 0; h < 64; h += 16) keep |= std::uint64_t{survivors_16(rows, rule, x + h)} << h;
+    } else {  // the row's last words: the bits past x_end are dropped
+      for (int h = 0; x + h < x_end; h += 16) keep |= std::uint64_t{survivors_16(rows, rule, x + h)} << h;
+      keep &= (std::uint64_t{1} << (x_end - x)) - 1;
     }
-    int i = 0;
-    for (; i < count; ++i) {
-      std::uint64_t word = words[i];
-      const int base = x + 8 * i;
-      while (word != 0) {
-        const int byte = __builtin_ctzll(word) >> 3;
-        word &= ~(std::uint64_t{0xff} << (byte * 8));
-        const int c = base + byte;
-        int value, keep;
-        if (rule.score == Score::sad) {
-          const std::uint16_t* su = rows.sad[0];
-          const std::uint16_t* sc = rows.sad[1];
-          const std::uint16_t* sd = rows.sad[2];
-          value = sc[c];
-          if (rule.nms == Nms::strict) {
-            const int m = max3(max3(su[c - 1], su[c], su[c + 1]), sc[c - 1] > sc[c + 1] ? sc[c - 1] : sc[c + 1],
-                               max3(sd[c - 1], sd[c], sd[c + 1]));
-            keep = value > m;
-          } else if (rule.nms == Nms::asymmetric) {
-            const int before = max3(su[c - 1], su[c], su[c + 1]) > sc[c - 1] ? max3(su[c - 1], su[c], su[c + 1]) : sc[c - 1];
-            const int after = max3(sd[c - 1], sd[c], sd[c + 1]) > sc[c + 1] ? max3(sd[c - 1], sd[c], sd[c + 1]) : sc[c + 1];
-            keep = (value >= before) & (value > after);
-          } else {
-            keep = 1;
-          }
-        } else {
-          // Threshold scores: s = strength - offset for corners, 0 otherwise. Subtracting
-          // (saturating at 0) is monotone, so the largest neighbour score comes from the
-          // largest neighbour strength.
-          const int off = rule.offset;
-          value = cur[c] - off;
-          if (rule.nms == Nms::none) {
-            keep = 1;
-            if (rule.score == Score::none) value = 0;
-          } else {
-            // strict: greater than all eight; asymmetric: >= the row above and the left
-            // neighbour, > the right neighbour and the row below.
-            const int above = max3(up[c - 1], up[c], up[c + 1]);
-            const int below = max3(down[c - 1], down[c], down[c + 1]);
-            int before, after;
-            if (rule.nms == Nms::strict) {
-              before = max3(above, below, cur[c - 1] > cur[c + 1] ? cur[c - 1] : cur[c + 1]);
-              after = 0;
-            } else {
-              before = above > cur[c - 1] ? above : cur[c - 1];
-              after = below > cur[c + 1] ? below : cur[c + 1];
-            }
-            const int sb = before > off ? before - off : 0;
-            const int sa = after > off ? after - off : 0;
-            keep = rule.nms == Nms::strict ? value > sb : (value >= sb) & (value > sa);
-          }
-        }
-        xs[n] = c;
-        scores[n] = value;
-        n += keep;
-      }
+    for (; keep != 0; keep &= keep - 1) {
+      const int c = x + __builtin_ctzll(keep);
+      xs[n] = c;
+      scores[n] = rule.score == Score::sad ? sad[c] : zero_scores ? 0 : cur[c] - rule.offset;
+      ++n;
     }
   }
   return n;

@@ -35,7 +35,8 @@ enum { kSuppressSpan = 2048 };
 
 // Corners of [x_begin, x_end) of the row that survive the rule, in ascending x: their x
 // in xs[], their score in scores[]; returns how many. x_begin and x_end are multiples of 8,
-// x_end - x_begin <= kSuppressSpan, and the map rows are readable over [x_begin - 1, x_end + 32].
+// x_end - x_begin <= kSuppressSpan, the map rows are readable over [x_begin - 1, x_end + 32]
+// and, with SAD scores, the SAD rows over [x_begin - 1, x_end + 9).
 int suppress_span(const SuppressRows& rows, const SuppressRule& rule, int x_begin, int x_end,
                   std::int32_t* xs, std::int32_t* scores) noexcept;
 
