@@ -33,6 +33,20 @@ int images_per_pattern() {
   return n < 1 ? 1 : n;
 }
 
+// FASTCORNER_TEST_SHARD=k/n runs only the random images i with i % n == k, so that n
+// processes side by side cover the whole count (the ARM CI runs the NEON kernel's 10,000
+// per pattern under qemu as two). Unset or malformed: every image.
+struct Shard {
+  int index = 0, count = 1;
+};
+Shard test_shard() {
+  Shard s;
+  const char* env = std::getenv("FASTCORNER_TEST_SHARD");
+  int k = 0, n = 0;
+  if (env != nullptr && std::sscanf(env, "%d/%d", &k, &n) == 2 && n >= 1 && k >= 0 && k < n) s = Shard{k, n};
+  return s;
+}
+
 class KernelEquivalence : public ::testing::TestWithParam<std::string> {};
 
 bool same(const std::vector<Keypoint>& a, const std::vector<Keypoint>& b, std::string* why) {
@@ -88,10 +102,13 @@ TEST_P(KernelEquivalence, MatchesReferenceOnRandomImages) {
   const int kImagesPerPattern = images_per_pattern();
   if (kImagesPerPattern != 10000)
     std::printf("FASTCORNER_TEST_SCALE: %d images per pattern instead of 10000\n", kImagesPerPattern);
+  const Shard shard = test_shard();
+  if (shard.count != 1)
+    std::printf("FASTCORNER_TEST_SHARD: the images i with i %% %d == %d\n", shard.count, shard.index);
   const int thresholds[] = {0, 1, 2, 5, 10, 20, 40, 80, 128, 200, 254, 255};
   fastcorner::Detector det_kernel, det_ref;
   for (int pattern = 0; pattern < 6; ++pattern) {
-    for (int i = 0; i < kImagesPerPattern; ++i) {
+    for (int i = shard.index; i < kImagesPerPattern; i += shard.count) {
       const unsigned seed = 1000003u * pattern + i;
       std::mt19937 rng(seed);
       std::uniform_int_distribution<int> u(0, 1 << 30);

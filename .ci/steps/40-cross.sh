@@ -14,14 +14,29 @@ start=$(date +%s)
 export FASTCORNER_TEST_SCALE=${FASTCORNER_TEST_SCALE:-0.05}
 
 # full_neon QEMU TRIPLE BUILD: the randomised NEON-versus-reference tests at full count (every
-# test of the suite for the neon kernel must run and pass; none may skip).
+# test of the suite for the neon kernel must run and pass; none may skip). qemu runs one
+# thread, so the 10,000 images per pattern go to two processes side by side
+# (FASTCORNER_TEST_SHARD, tests/test_random_equivalence.cpp): half the time on armv7, where
+# one process took 215 s.
 full_neon() {
-  local out
-  out=$(env -u FASTCORNER_TEST_SCALE "$1" -L "/usr/$2" "$3/tests/test_random_equivalence" \
-        --gtest_filter='*/neon' 2>&1) || { echo "$out"; exit 1; }
-  grep -Eq '\[  PASSED  \] [1-9][0-9]* tests?\.' <<<"$out" && ! grep -q SKIPPED <<<"$out" ||
-    { echo "$out"; echo "40-cross: the neon kernel did not run on $2" >&2; exit 1; }
-  echo "== 40-cross: neon vs reference, 10,000 images per pattern on $2: passed"
+  local dir out0 out1 pid0 pid1 status=0
+  dir=$(mktemp -d)
+  FASTCORNER_TEST_SHARD=0/2 env -u FASTCORNER_TEST_SCALE "$1" -L "/usr/$2" \
+    "$3/tests/test_random_equivalence" --gtest_filter='*/neon' >"$dir/0" 2>&1 &
+  pid0=$!
+  FASTCORNER_TEST_SHARD=1/2 env -u FASTCORNER_TEST_SCALE "$1" -L "/usr/$2" \
+    "$3/tests/test_random_equivalence" --gtest_filter='*MatchesReferenceOnRandomImages/neon' >"$dir/1" 2>&1 &
+  pid1=$!
+  wait "$pid0" || status=1
+  wait "$pid1" || status=1
+  out0=$(cat "$dir/0") out1=$(cat "$dir/1")
+  rm -rf "$dir"
+  for out in "$out0" "$out1"; do
+    [ "$status" -eq 0 ] && grep -Eq '\[  PASSED  \] [1-9][0-9]* tests?\.' <<<"$out" && ! grep -q SKIPPED <<<"$out" &&
+      grep -q 'FASTCORNER_TEST_SHARD' <<<"$out" && ! grep -q 'FASTCORNER_TEST_SCALE' <<<"$out" ||
+      { echo "$out0"; echo "$out1"; echo "40-cross: the neon kernel did not pass or did not run in full on $2" >&2; exit 1; }
+  done
+  echo "== 40-cross: neon vs reference, 10,000 images per pattern on $2 (two shards): passed"
 }
 
 # The suite's cases of the x86 kernels (600 of 1,100: every kernel-parameterised test, for
@@ -29,11 +44,14 @@ full_neon() {
 # skip, each in a qemu process of its own (about a minute of the two runs). The forcing
 # tests, which check that FASTCORNER_KERNEL=avx2 falls back on ARM, still run.
 x86_cases='/(sse2|avx2|avx512|avx512_vbmi2|xsimd_sse2|xsimd_avx2|xsimd_avx512|hwy_sse4|hwy_avx2|hwy_avx3)([^_a-z0-9]|$)'
-CROSS_CTEST_ARGS="-E $x86_cases" scripts/cross-test.sh aarch64 build-cross-aarch64
+# The NEON kernel's random images at 500 per pattern are left out too: full_neon runs them
+# at the full count right after.
+left_out="$x86_cases|MatchesReferenceOnRandomImages/neon([^_a-z0-9]|\$)"
+CROSS_CTEST_ARGS="-E $left_out" scripts/cross-test.sh aarch64 build-cross-aarch64
 full_neon qemu-aarch64 aarch64-linux-gnu build-cross-aarch64
 echo "== 40-cross: aarch64 done ($(( $(date +%s) - start )) s)"
 # armv7: the whole suite too, but for the x86 kernels' cases.
-CROSS_CTEST_ARGS="-E $x86_cases" scripts/cross-test.sh armv7 build-cross-armv7
+CROSS_CTEST_ARGS="-E $left_out" scripts/cross-test.sh armv7 build-cross-armv7
 full_neon qemu-arm arm-linux-gnueabihf build-cross-armv7
 echo "== 40-cross: armv7 done ($(( $(date +%s) - start )) s)"
 # On the CPU without NEON the kernels that must run are scalar and reference; the NEON ones
