@@ -50,15 +50,20 @@ left_out="$x86_cases|MatchesReferenceOnRandomImages/neon([^_a-z0-9]|\$)"
 CROSS_CTEST_ARGS="-E $left_out" scripts/cross-test.sh aarch64 build-cross-aarch64
 full_neon qemu-aarch64 aarch64-linux-gnu build-cross-aarch64
 echo "== 40-cross: aarch64 done ($(( $(date +%s) - start )) s)"
-# armv7: the whole suite too, but for the x86 kernels' cases.
-CROSS_CTEST_ARGS="-E $left_out" scripts/cross-test.sh armv7 build-cross-armv7
+# armv7: the whole suite too, but for the x86 kernels' cases and most of those of reference
+# and tree, the two plain C++ kernels no product runs (about 145 of the suite's 480 CPU-seconds
+# under qemu-arm; the native and aarch64 runs have every case of theirs). Their guard-page and
+# small-image cases stay, and the run without NEON below compares tree with reference on
+# random images.
+plain_cases='^(Kernels/(OpenCvGolden|OutputTest|NmsTest|SegmentTest|ScoreTest|ValidationTest)|AllKernels/(KernelEquivalence|Threads))\.[A-Za-z]+/(reference|tree)([^_a-z0-9]|$)'
+CROSS_CTEST_ARGS="-E $left_out|$plain_cases" scripts/cross-test.sh armv7 build-cross-armv7
 full_neon qemu-arm arm-linux-gnueabihf build-cross-armv7
 echo "== 40-cross: armv7 done ($(( $(date +%s) - start )) s)"
-# On the CPU without NEON the kernels that must run are scalar and reference; the NEON ones
-# must be skipped as unsupported, and dispatch must fall back. The rest of the suite, those
-# two kernels' photograph and output tests included, already ran on armv7 above, so this run
-# is their randomised comparison and the dispatch tests (94 s for every scalar and reference
+# On the CPU without NEON the kernels that must run are scalar, tree and reference; the NEON
+# ones must be skipped as unsupported, and dispatch must fall back. The rest of the suite,
+# scalar's photograph and output tests included, already ran on armv7 above, so this run is
+# the randomised comparisons and the dispatch tests (94 s for every scalar and reference
 # test, 2026-12-14).
-CROSS_CTEST_ARGS="-R (KernelEquivalence.*/(scalar|reference|neon)|forcing|Forcing|KernelSelection)" \
+CROSS_CTEST_ARGS="-R (KernelEquivalence.*/(scalar|reference|neon|tree)|forcing|Forcing|KernelSelection)" \
   scripts/cross-test.sh armv7-noneon build-cross-armv7
 echo "== 40-cross: armv7 without NEON done ($(( $(date +%s) - start )) s)"
