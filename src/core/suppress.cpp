@@ -2,11 +2,11 @@
 // marked steps (dispatch/kernels.hpp) and its marks, the listing of its survivors, and every
 // rule over a span of one row (suppress_span).
 //
-// In a span, the trick is to have no data-dependent branch per corner: non-zero bytes are
-// found eight at a time (a whole zero word, most of the map, costs one test), each one's
-// neighbours are reduced with max and compared once, and the survivor is appended
-// unconditionally with the count advanced by the comparison's result. A short-circuit
-// chain of eight compares mispredicts on real images; this does not.
+// In a span, the trick is to have no data-dependent branch per corner or per word: a zero
+// stretch of 64 pixels (most of the map) costs one test, a stretch with a corner gets all
+// its pixels' verdicts 16 at a time (the neighbours reduced with max and compared once, in
+// vectors where the CPU has them), and only the survivors are visited. A short-circuit chain
+// of eight compares per corner, or a test per word of eight, mispredicts on real images.
 #include "suppress.hpp"
 
 #include "../../dispatch/kernels.hpp"
