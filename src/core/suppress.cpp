@@ -38,12 +38,14 @@ inline std::uint64_t load_word(const std::uint8_t* p) {
 // The default rule (threshold score, strict NMS) on 16 pixels [at, at + 16) at once: keep
 // iff the score is greater than the largest neighbour's score. Scores are strength - offset
 // (saturating at 0), which is monotone, so the largest neighbour score comes from the
-// largest neighbour strength. Reads at - 1 .. at + 16 of the row and of the rows at
-// -/+ stride; returns a bit per pixel (bit i for at + i).
+// largest neighbour strength. Reads at - 1 .. at + 16 of the row and the same columns of
+// the rows up and down; returns a bit per pixel (bit i for at + i).
 #if defined(__SSE2__)
-inline unsigned strict_threshold_keep_16(const std::uint8_t* at, std::ptrdiff_t stride, __m128i offset) {
-  auto row = [at, stride](std::ptrdiff_t r, int dx) {
-    return _mm_loadu_si128(reinterpret_cast<const __m128i*>(at + r * stride + dx));
+inline unsigned strict_threshold_keep_16(const std::uint8_t* up, const std::uint8_t* at,
+                                         const std::uint8_t* down, __m128i offset) {
+  auto row = [up, at, down](int r, int dx) {
+    const std::uint8_t* p = r < 0 ? up : r > 0 ? down : at;
+    return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + dx));
   };
   const __m128i above = _mm_max_epu8(_mm_max_epu8(row(-1, -1), row(-1, 0)), row(-1, 1));
   const __m128i below = _mm_max_epu8(_mm_max_epu8(row(1, -1), row(1, 0)), row(1, 1));
@@ -56,9 +58,8 @@ inline unsigned strict_threshold_keep_16(const std::uint8_t* at, std::ptrdiff_t 
   return ~static_cast<unsigned>(_mm_movemask_epi8(not_greater)) & 0xffffu;
 }
 #else
-inline unsigned strict_threshold_keep_16(const std::uint8_t* at, std::ptrdiff_t stride, int offset) {
-  const std::uint8_t* up = at - stride;
-  const std::uint8_t* down = at + stride;
+inline unsigned strict_threshold_keep_16(const std::uint8_t* up, const std::uint8_t* at,
+                                         const std::uint8_t* down, int offset) {
   unsigned keep = 0;
   for (int c = 0; c < 16; ++c) {
     int m = up[c - 1] > up[c] ? up[c - 1] : up[c];
@@ -151,21 +152,20 @@ inline unsigned survivors_16(const SuppressRows& rows, const SuppressRule& rule,
   if (rule.score == Score::sad) {
     keep = _mm_packs_epi16(sad_survivors_8(rows, rule.nms, x), sad_survivors_8(rows, rule.nms, x + 8));
   } else {
-    // With r a neighbour's strength, score > sat(r - offset) iff strength > max(r, offset)
-    // (both sides saturate at offset), so the scores themselves are never formed; and a > b
-    // iff sat(a - b) != 0.
     const __m128i offset = _mm_set1_epi8(static_cast<char>(rule.offset));
+    if (rule.nms == Nms::strict)  // the default rule's own test (reached only by a direct call)
+      return corners & strict_threshold_keep_16(rows.strength[0] + x, rows.strength[1] + x,
+                                                rows.strength[2] + x, offset);
+    // Asymmetric. With r a neighbour's strength, score > sat(r - offset) iff
+    // strength > max(r, offset), and score >= sat(r - offset) iff strength >= max(r, offset)
+    // (both sides saturate at offset), so the scores themselves are never formed; and
+    // a <= b iff sat(a - b) == 0.
     const __m128i above = _mm_max_epu8(_mm_max_epu8(bytes(0, -1), bytes(0, 0)), bytes(0, 1));
     const __m128i below = _mm_max_epu8(_mm_max_epu8(bytes(2, -1), bytes(2, 0)), bytes(2, 1));
-    const __m128i left = _mm_max_epu8(bytes(1, -1), offset), right = _mm_max_epu8(bytes(1, 1), offset);
+    const __m128i before = _mm_max_epu8(_mm_max_epu8(above, bytes(1, -1)), offset);
+    const __m128i after = _mm_max_epu8(_mm_max_epu8(below, bytes(1, 1)), offset);
     auto not_greater = [zero](__m128i a, __m128i b) { return _mm_cmpeq_epi8(_mm_subs_epu8(a, b), zero); };
-    if (rule.nms == Nms::strict) {
-      const __m128i rival = _mm_max_epu8(_mm_max_epu8(above, below), _mm_max_epu8(left, right));
-      keep = _mm_cmpeq_epi8(not_greater(strength, rival), zero);
-    } else {
-      const __m128i before = _mm_max_epu8(above, left), after = _mm_max_epu8(below, right);
-      keep = _mm_andnot_si128(not_greater(strength, after), not_greater(before, strength));
-    }
+    keep = _mm_andnot_si128(not_greater(strength, after), not_greater(before, strength));
   }
   return corners & static_cast<unsigned>(_mm_movemask_epi8(keep));
 }
@@ -192,7 +192,7 @@ void keep_strict_steps_baseline(const std::uint8_t* const* at, int count, std::p
   for (int i = 0; i < count; ++i) {
     std::uint64_t k = 0;
     for (int h = 0; h < 64; h += 16)
-      k |= std::uint64_t{strict_threshold_keep_16(at[i] + h, stride, offset_v)} << h;
+      k |= std::uint64_t{strict_threshold_keep_16(at[i] + h - stride, at[i] + h, at[i] + h + stride, offset_v)} << h;
     keep[i] = k;
   }
 }
