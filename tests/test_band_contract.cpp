@@ -28,9 +28,8 @@ constexpr std::ptrdiff_t kMargin = 64;  // canary bytes before the first row and
 // The map of a band: `rows` rows of `stride` bytes between two margins, all canary.
 struct CanaryMap {
   std::vector<std::uint8_t> bytes;
-  std::ptrdiff_t stride;
-  CanaryMap(int rows, std::ptrdiff_t row_stride)
-      : bytes(static_cast<std::size_t>(rows * row_stride + 2 * kMargin), kCanary), stride(row_stride) {}
+  CanaryMap(int rows, std::ptrdiff_t stride)
+      : bytes(static_cast<std::size_t>(rows * stride + 2 * kMargin), kCanary) {}
   std::uint8_t* first_row() { return bytes.data() + kMargin; }
 };
 
@@ -66,7 +65,7 @@ TEST_P(BandContractTest, WritesEveryPixelOfItsColumnsAndNothingElse) {
     const int y1 = y0 + static_cast<int>(rng() % (h - r - y0 + 1));
     job.y_begin = y0;
     job.y_end = y1;
-    const int rows = y1 - y0 + 2;  // one row of canary below the band, which must stay so
+    const int rows = y1 - y0 + 1;  // and one row of canary below the band, which must stay so
     const std::ptrdiff_t stride = ((w + 63) & ~63) + static_cast<int>(rng() % 3) * 64;
     job.strength_stride = stride;
     // marks as the detector asks for them, where the kernel makes them (their contents are
