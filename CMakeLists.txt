@@ -36,6 +36,7 @@ set(FASTCORNER_CORE_SOURCES
   src/core/api_info.cpp
   src/core/c_api.cpp
   src/core/detector.cpp
+  src/core/narrow_band.cpp
   src/core/parallel_detect.cpp
   src/core/patterns.cpp
   src/core/sad_score.cpp

@@ -8,6 +8,7 @@
 
 #include "../../dispatch/kernels.hpp"
 #include "../common/arc_walk.hpp"
+#include "../core/narrow_band.hpp"
 
 #define FASTCORNER_X86_COMPACT_LANES 1
 

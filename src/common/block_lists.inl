@@ -3,7 +3,8 @@
 // grid for stage 1 and pieces for stages 2 and 3: src/x86/segment_test_blocks.inl.)
 //
 // Textually included by each kernel INSIDE its own namespace (an anonymous one, or Highway's
-// per-target HWY_NAMESPACE), after it has defined, for its own vectors,
+// per-target HWY_NAMESPACE), after it has defined a row window (its `ahead`, set from
+// prefetch_row(), is what stage 1 prefetches) and, for its own vectors,
 //   cardinal_test<N, n>(w, x, t) -> bool                 stage 1
 //   opposite_pairs_test<N, n>(w, x, t, not_dark) -> bool stage 2: a candidate of either
 //                                                        polarity? not_dark gets the block's
@@ -32,6 +33,7 @@
 // how), instead of once per polarity and block. Where the job asks for marks (`marks` not
 // nullptr), stage 3 marks the steps its non-zero strengths fall in (mark_steps.inl).
 #include "mark_steps.inl"
+#include "prefetch_row.inl"
 
 enum { kChunkBlocks = 128 };
 
@@ -49,6 +51,7 @@ inline __attribute__((always_inline)) void run_block_lists(const Window& w, int 
     const int chunk_end = final_chunk ? last : chunk + kChunkBlocks * lanes;
     int candidates = 0;
     for (int x = chunk; x < chunk_end; x += lanes) {
+      __builtin_prefetch(w.ahead + x);
       const bool pass = cardinal_test<N, n>(w, x, t);
       candidate_at[candidates] = x;
       candidates += pass;

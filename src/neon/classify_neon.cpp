@@ -28,13 +28,14 @@
 //
 // Reads stay inside the view: a block's ring reaches `radius` pixels either side, the last
 // block of a row is shifted back to end exactly at width - radius, and rows with fewer than
-// 16 tested pixels go through a scalar loop.
+// 16 tested pixels are classified in a scratch one block wide (src/core/narrow_band.hpp).
 #include <arm_neon.h>
 
 #include <cstddef>
 #include <cstdint>
 
 #include "../../dispatch/kernels.hpp"
+#include "../core/narrow_band.hpp"
 
 #define FASTCORNER_NEON_INLINE inline __attribute__((always_inline))
 
@@ -61,6 +62,7 @@ using detail::Circle;
 template <int N>
 struct RowWindow {
   const std::uint8_t* row[2 * Circle<N>::kRadius + 1];
+  const std::uint8_t* ahead;  // prefetched by stage 1 (block_lists.inl)
   FASTCORNER_NEON_INLINE uint8x16_t centre(int x) const {
     return vld1q_u8(row[Circle<N>::kRadius] + x);
   }
@@ -181,52 +183,11 @@ FASTCORNER_NEON_INLINE void classify_row(const RowWindow<N>& w, int x_begin, int
   run_block_lists<N, kArc, kLanes>(w, x_begin, last, kLanes, t, out, marks);
 }
 
-// One pixel, by the definition; for rows with fewer tested pixels than one register.
-int pixel_strength(const std::uint8_t* c, const std::ptrdiff_t* offset, int n_ring, int arc) {
-  const int p = c[0];
-  int up[detail::kMaxRing], down[detail::kMaxRing];
-  for (int k = 0; k < n_ring; ++k) {
-    const int v = c[offset[k]];
-    up[k] = v > p ? v - p : 0;
-    down[k] = v < p ? p - v : 0;
-  }
-  int best = 0;
-  for (int k = 0; k < n_ring; ++k) {
-    int min_up = 255, min_down = 255;
-    for (int j = 0; j < arc; ++j) {
-      const int idx = (k + j) % n_ring;
-      if (up[idx] < min_up) min_up = up[idx];
-      if (down[idx] < min_down) min_down = down[idx];
-    }
-    if (min_up > best) best = min_up;
-    if (min_down > best) best = min_down;
-  }
-  return best;
-}
-
-void classify_narrow(const detail::BandJob& job) {
-  for (int y = job.y_begin; y < job.y_end; ++y) {
-    const std::uint8_t* row = job.image + y * job.stride;
-    std::uint8_t* out = job.strength + (y - job.y_begin) * job.strength_stride;
-    std::uint64_t* marks = row_marks(job, y);
-    MarkWriter marker;
-    for (int x = job.radius; x < job.width - job.radius; ++x) {
-      const int m = pixel_strength(row + x, job.ring_offset, job.ring_size, job.arc);
-      out[x] = static_cast<std::uint8_t>(m > job.t_strict ? m : 0);
-      if (marks != nullptr && out[x] != 0) marker.add(marks, x, 1);
-    }
-    marker.flush();
-  }
-}
-
+// Rows at least one block wide (classify_band).
 template <int N, int kArc>
 void classify_rows(const detail::BandJob& job) {
   constexpr int R = Circle<N>::kRadius;
   const int x_begin = R, x_end = job.width - R;
-  if (x_end - x_begin < kLanes) {
-    classify_narrow(job);
-    return;
-  }
   const uint8x16_t t = vdupq_n_u8(static_cast<std::uint8_t>(job.t_strict));
   // Locals: the byte stores could alias the job, whose fields would then be reloaded.
   const std::uint8_t* const image = job.image;
@@ -236,6 +197,7 @@ void classify_rows(const detail::BandJob& job) {
   for (int y = y_begin; y < y_end; ++y) {
     RowWindow<N> w;
     for (int dy = -R; dy <= R; ++dy) w.row[dy + R] = image + (y + dy) * stride;
+    w.ahead = prefetch_row(job, y);
     classify_row<N, kArc>(w, x_begin, x_end, t, strength + (y - y_begin) * out_stride,
                           row_marks(job, y));
   }
@@ -243,7 +205,13 @@ void classify_rows(const detail::BandJob& job) {
 
 }  // namespace
 
+// Rows narrower than one block go through a scratch one block wide, and so back through
+// this entry (src/core/narrow_band.hpp).
 void classify_band(const detail::BandJob& job) {
+  if (job.width - 2 * job.radius < kLanes) {
+    detail::classify_narrow_band(job, kLanes, &classify_band);
+    return;
+  }
   switch (job.ring_size * 100 + job.arc) {
     case 1609: classify_rows<16, 9>(job); break;
     case 1610: classify_rows<16, 10>(job); break;
@@ -251,7 +219,7 @@ void classify_band(const detail::BandJob& job) {
     case 1612: classify_rows<16, 12>(job); break;
     case 1207: classify_rows<12, 7>(job); break;
     case 805: classify_rows<8, 5>(job); break;
-    default: classify_narrow(job); break;  // any other shape, by the definition
+    default: break;  // the driver validates the pattern; nothing else reaches a kernel
   }
 }
 

@@ -9,6 +9,7 @@
 
 #include "../../dispatch/kernels.hpp"
 #include "../common/arc_walk.hpp"
+#include "../core/narrow_band.hpp"
 
 namespace fastcorner {
 namespace sse2 {

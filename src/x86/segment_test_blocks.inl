@@ -23,16 +23,20 @@
 // VBMI2 (FASTCORNER_X86_COMPACT_LANES) the candidate lanes are compacted instead.
 //
 // Tails: the last block of a row is shifted back to end exactly at width - radius, so no
-// load leaves the view; rows narrower than one block go pixel by pixel.
+// load leaves the view; rows narrower than one block are classified in a scratch one block
+// wide (src/core/narrow_band.hpp).
 
 // The circles (src/core/circles.hpp): ring pixel k is (x + dx[k], y + dy[k]).
 using detail::Circle;
+
+#include "../common/prefetch_row.inl"
 
 // Pointers to the rows y - R .. y + R of the image around the centre row y. Blocks at x
 // from W to shifted_end have the centre row's vectors before and after them inside the row.
 template <int N>
 struct RowWindow {
   const std::uint8_t* row[2 * Circle<N>::kRadius + 1];
+  const std::uint8_t* ahead;  // prefetched by stage 1, once per block (prefetch_row)
   int shifted_end;
   template <int k>
   const std::uint8_t* at(int x) const {
@@ -195,6 +199,7 @@ __attribute__((always_inline)) inline void for_each_cardinal_block(const RowWind
   constexpr int W = O::kLanes, q = N / 4;
   int x = from;
   auto one_block = [&](int at) __attribute__((always_inline)) {
+    __builtin_prefetch(w.ahead + at);
     V p, a, b, c, d;
     cardinal_inputs<N>(w, at, p, a, b, c, d);
     f(at, p, a, b, c, d);
@@ -207,6 +212,7 @@ __attribute__((always_inline)) inline void for_each_cardinal_block(const RowWind
       V before = O::load(centre + x - W), at = O::load(centre + x);
       FASTCORNER_X86_UNROLL(FASTCORNER_X86_INTERIOR_UNROLL)
       for (; x < interior_end; x += W) {
+        __builtin_prefetch(w.ahead + x);
         const V after = O::load(centre + x + W);
         f(x, at, load_ring<N, 0>(w, x), O::template shifted<Circle<N>::dx[q]>(before, at, after),
           load_ring<N, 2 * q>(w, x), O::template shifted<Circle<N>::dx[3 * q]>(before, at, after));
@@ -665,44 +671,9 @@ __attribute__((always_inline)) inline void list_part(CompactChunk<N>& c, const R
 
 #endif
 
-// One pixel, for rows narrower than a block: the same definition in plain ints.
-template <int N, int n>
-std::uint8_t classify_pixel(const RowWindow<N>& w, int x, int t) {
-  const int p = w.row[Circle<N>::kRadius][x];
-  int best = 0;
-  for (int polarity = 0; polarity < 2; ++polarity) {
-    int d[N];
-    for (int k = 0; k < N; ++k) {
-      const int ring = w.row[Circle<N>::dy[k] + Circle<N>::kRadius][x + Circle<N>::dx[k]];
-      const int v = polarity == 0 ? ring - p : p - ring;
-      d[k] = v > 0 ? v : 0;
-    }
-    for (int k = 0; k < N; ++k) {
-      int smallest = 255;
-      for (int j = 0; j < n; ++j) {
-        const int v = d[(k + j) % N];
-        smallest = v < smallest ? v : smallest;
-      }
-      best = smallest > best ? smallest : best;
-    }
-  }
-  return static_cast<std::uint8_t>(best > t ? best : 0);
-}
-// A row narrower than a block, pixel by pixel, with its marks.
-template <int N, int n>
-void classify_pixels(const RowWindow<N>& w, int x_begin, int x_end, int t, std::uint8_t* out,
-                     std::uint64_t* marks) {
-  MarkWriter marker;
-  for (int x = x_begin; x < x_end; ++x) {
-    out[x] = classify_pixel<N, n>(w, x, t);
-    if (marks != nullptr && out[x] != 0) marker.add(marks, x, 1);
-  }
-  marker.flush();
-}
-
 // Rows [y_begin, y_end) of the band. Full blocks from the left; the last block of a row is
 // shifted back to end exactly at width - radius (it recomputes a few pixels, and never
-// reads outside the view). Rows too narrow for one block go pixel by pixel.
+// reads outside the view). Rows are at least one block wide (classify_band_impl).
 #if !defined(FASTCORNER_X86_COMPACT_LANES)
 template <int N, int n>
 void classify_rows(const detail::BandJob& job) {
@@ -719,13 +690,9 @@ void classify_rows(const detail::BandJob& job) {
     RowWindow<N> w;
     for (int dy = -R; dy <= R; ++dy) w.row[dy + R] = image + (y + dy) * stride;
     w.shifted_end = job.width - 2 * W;
+    w.ahead = prefetch_row(job, y);
     std::uint8_t* out = strength + (y - y_begin) * out_stride;
-    std::uint64_t* marks = row_marks(job, y);
-    if (x_end - x_begin < W) {
-      classify_pixels<N, n>(w, x_begin, x_end, t, out, marks);
-      continue;
-    }
-    classify_row<N, n>(w, x_begin, x_end, tv, out, marks);
+    classify_row<N, n>(w, x_begin, x_end, tv, out, row_marks(job, y));
   }
 }
 #endif
@@ -741,7 +708,6 @@ void classify_rows(const detail::BandJob& job) {
   const int t = job.t_strict;
   const typename O::V tv = O::set1(t);
   const int x_begin = job.radius, x_end = job.width - job.radius;
-  const bool narrow = x_end - x_begin < W;
   CompactChunk<N> chunk;
   chunk.blocks = 0;
   int y = job.y_begin, k = 0;  // the next part to list: part k of row y
@@ -752,13 +718,9 @@ void classify_rows(const detail::BandJob& job) {
     RowParts<N> parts{};
     if (more) {
       for (int dy = -R; dy <= R; ++dy) w.row[dy + R] = job.image + (y + dy) * job.stride;
+      w.ahead = prefetch_row(job, y);
       w.shifted_end = job.width - 2 * W;
       out = job.strength + (y - job.y_begin) * job.strength_stride;
-      if (narrow) {  // no marks: the detector scans this kernel's map (dispatch/registry.cpp)
-        classify_pixels<N, n>(w, x_begin, x_end, t, out, nullptr);
-        ++y;
-        continue;
-      }
       parts = RowParts<N>::of(w, x_begin, x_end);
     }
     if (!more || chunk.blocks + parts.most(k) > kCompactBlocks) {
@@ -776,7 +738,14 @@ void classify_rows(const detail::BandJob& job) {
 }
 #endif
 
+// Rows narrower than one block go through a scratch one block wide, and so back through
+// this kernel's entry (src/core/narrow_band.hpp): pixel by pixel, a 64x64 frame took
+// `avx512` 0.17 ms.
 void classify_band_impl(const detail::BandJob& job) {
+  if (job.width - 2 * job.radius < O::kLanes) {
+    detail::classify_narrow_band(job, O::kLanes, &classify_band);
+    return;
+  }
   switch (job.ring_size * 100 + job.arc) {
     case 1609: classify_rows<16, 9>(job); break;
     case 1610: classify_rows<16, 10>(job); break;

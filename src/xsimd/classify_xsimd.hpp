@@ -18,9 +18,9 @@
 //
 // Everything here sits in an anonymous namespace on purpose: each per-arch object gets its
 // own internal copy, so no inline symbol compiled with one ISA's flags can be picked by the
-// linker for another (docs/STYLE.md, pitfall 1). Rows narrower than a block go pixel by
-// pixel, and the last block of a row is shifted back to end exactly at width - radius, so
-// every read stays inside the view.
+// linker for another (docs/STYLE.md, pitfall 1). Rows narrower than a block are classified
+// in a scratch one block wide (src/core/narrow_band.hpp), and the last block of a row is
+// shifted back to end exactly at width - radius, so every read stays inside the view.
 #ifndef FASTCORNER_SRC_XSIMD_CLASSIFY_XSIMD_HPP
 #define FASTCORNER_SRC_XSIMD_CLASSIFY_XSIMD_HPP
 
@@ -31,6 +31,7 @@
 
 #include "../common/arc_walk.hpp"
 #include "../core/kernel.hpp"
+#include "../core/narrow_band.hpp"
 
 #define FASTCORNER_XSIMD_INLINE inline __attribute__((always_inline))
 
@@ -45,6 +46,7 @@ using detail::Circle;
 template <int N>
 struct RowWindow {
   const std::uint8_t* row[2 * Circle<N>::kRadius + 1];
+  const std::uint8_t* ahead;  // prefetched by stage 1 (block_lists.inl)
   FASTCORNER_XSIMD_INLINE const std::uint8_t* ring(int k, int x) const {
     return row[Circle<N>::dy[k] + Circle<N>::kRadius] + x + Circle<N>::dx[k];
   }
@@ -304,58 +306,36 @@ FASTCORNER_XSIMD_INLINE void classify_row(const RowWindow<N>& w, int x_begin, in
   run_block_lists<N, n, lanes>(w, x_begin, last, lanes, t, out, marks);
 }
 
-// One pixel, straight from the definition: for rows narrower than a block.
-template <int N, int n>
-std::uint8_t classify_pixel(const RowWindow<N>& w, int x, int t_strict) {
-  const int p = w.row[Circle<N>::kRadius][x];
-  int best = 0;
-  for (int k = 0; k < N; ++k) {
-    int bright = 255, dark = 255;
-    for (int j = 0; j < n; ++j) {
-      const int v = *w.ring((k + j) % N, x);
-      const int up = v > p ? v - p : 0;
-      const int down = p > v ? p - v : 0;
-      if (up < bright) bright = up;
-      if (down < dark) dark = down;
-    }
-    if (bright > best) best = bright;
-    if (dark > best) best = dark;
-  }
-  return static_cast<std::uint8_t>(best > t_strict ? best : 0);
-}
-
+// Rows at least one block wide (classify_band).
 template <class Arch, int N, int n>
 void classify_rows(const detail::BandJob& job) {
   using B = xsimd::batch<std::uint8_t, Arch>;
-  constexpr int lanes = static_cast<int>(B::size);
   constexpr int R = Circle<N>::kRadius;
   const B t(static_cast<std::uint8_t>(job.t_strict));
   // Locals: the byte stores could alias the job, whose fields would then be reloaded.
   const std::uint8_t* const image = job.image;
   const std::ptrdiff_t stride = job.stride, out_stride = job.strength_stride;
   std::uint8_t* const strength = job.strength;
-  const int t_strict = job.t_strict, y_begin = job.y_begin, y_end = job.y_end;
+  const int y_begin = job.y_begin, y_end = job.y_end;
   const int x_begin = R, x_end = job.width - R;
   for (int y = y_begin; y < y_end; ++y) {
     RowWindow<N> w;
     for (int dy = -R; dy <= R; ++dy) w.row[dy + R] = image + (y + dy) * stride;
+    w.ahead = prefetch_row(job, y);
     std::uint8_t* out = strength + (y - y_begin) * out_stride;
-    std::uint64_t* marks = row_marks(job, y);
-    if (x_end - x_begin < lanes) {
-      MarkWriter marker;
-      for (int x = x_begin; x < x_end; ++x) {
-        out[x] = classify_pixel<N, n>(w, x, t_strict);
-        if (marks != nullptr && out[x] != 0) marker.add(marks, x, 1);
-      }
-      marker.flush();
-      continue;
-    }
-    classify_row<N, n>(w, x_begin, x_end, t, out, marks);
+    classify_row<N, n>(w, x_begin, x_end, t, out, row_marks(job, y));
   }
 }
 
+// Rows narrower than one block go through a scratch one block wide, and so back through
+// this entry (src/core/narrow_band.hpp).
 template <class Arch>
 void classify_band(const detail::BandJob& job) {
+  constexpr int lanes = static_cast<int>(xsimd::batch<std::uint8_t, Arch>::size);
+  if (job.width - 2 * job.radius < lanes) {
+    detail::classify_narrow_band(job, lanes, &classify_band<Arch>);
+    return;
+  }
   switch (job.ring_size * 100 + job.arc) {
     case 1609: classify_rows<Arch, 16, 9>(job); break;
     case 1610: classify_rows<Arch, 16, 10>(job); break;
