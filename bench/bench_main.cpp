@@ -1,11 +1,12 @@
 // fastcorner_bench: registers the comparison cases at startup and runs Google Benchmark.
 //
 //   headline/<photo>/<size>        default kernel vs cv::FAST, 9_16, t=20, strict NMS, 1 thread
+//   memory/<photo>/<size>          the same on frames from memory (96 MB of copies), not the caches
 //   threads/<photo>/<size>         1 vs 2 threads (frames of 2 MP and more)
 //   matrix/<kernel>/<pattern>/<nms|nonms>/<photo>/<size>   every usable kernel, every pattern
 //   baseline/sse2/<photo>/<size>   the sse2 kernel vs cv::FAST with setUseOptimized(false)
 //
-// Without --benchmark_filter only headline/ and threads/ run (a few minutes); pass a filter
+// Without --benchmark_filter only headline/, memory/ and threads/ run (a few minutes); pass a filter
 // for the rest, e.g. --benchmark_filter='^matrix/avx2/9_16/'. Kernels come from
 // fastcorner::kernel_info, so new kernels appear by themselves; those this CPU lacks are
 // left out. --images=DIR (or FASTCORNER_BENCH_IMAGES) replaces the bundled data/.
@@ -25,7 +26,7 @@
 namespace fastcorner_bench {
 namespace {
 
-const char* const kDefaultFilter = "^(headline|threads)/";
+const char* const kDefaultFilter = "^(headline|memory|threads)/";
 
 std::vector<std::string> usable_kernels() {
   std::vector<std::string> names;
@@ -46,6 +47,9 @@ void register_all(const std::vector<Frame>& frames) {
     const std::string at = f.photo + "/" + f.size;
     add(benchmark::RegisterBenchmark(("headline/" + at).c_str(), [&f, headline](benchmark::State& s) {
       compare_with_opencv(s, f, headline, "auto", OpenCvMode::optimized);
+    }));
+    add(benchmark::RegisterBenchmark(("memory/" + at).c_str(), [&f, headline](benchmark::State& s) {
+      compare_with_opencv(s, f, headline, "auto", OpenCvMode::optimized, FrameSource::memory);
     }));
     if (f.width * static_cast<long long>(f.height) >= 2000000)
       add(benchmark::RegisterBenchmark(("threads/" + at).c_str(), [&f, headline](benchmark::State& s) {

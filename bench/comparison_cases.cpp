@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <thread>
 #include <vector>
 
@@ -50,7 +51,7 @@ bool same_keypoints(const std::vector<fastcorner::Keypoint>& a, const std::vecto
 }  // namespace
 
 void compare_with_opencv(benchmark::State& state, const Frame& frame, fastcorner::Options options,
-                         const std::string& kernel, OpenCvMode opencv) {
+                         const std::string& kernel, OpenCvMode opencv, FrameSource source) {
   const fastcorner::ImageView view = frame.view();
   options.kernel = kernel.c_str();
   fastcorner::Detector detector;
@@ -82,13 +83,19 @@ void compare_with_opencv(benchmark::State& state, const Frame& frame, fastcorner
   floor_s.reserve(1024);
   ratio.reserve(1024);
   std::size_t cv_found = 0;
+  std::unique_ptr<FramePool> pool;
+  if (source == FrameSource::memory) pool = std::make_unique<FramePool>(view);
   for (auto _ : state) {
+    // each contender's own frame: the same one, or from memory a copy no one has read yet
+    const fastcorner::ImageView fc_view = pool ? pool->next() : view;
+    const fastcorner::ImageView cv_view = pool ? pool->next() : view;
+    const fastcorner::ImageView floor_view = pool ? pool->next() : view;
     const Clock::time_point t0 = Clock::now();
-    r = detector.detect(view, options, buffer.data(), buffer.size());
+    r = detector.detect(fc_view, options, buffer.data(), buffer.size());
     const Clock::time_point t1 = Clock::now();
-    if (with_cv) cv_found = cv.detect(view, options.threshold, nms, options.pattern);
+    if (with_cv) cv_found = cv.detect(cv_view, options.threshold, nms, options.pattern);
     const Clock::time_point t2 = Clock::now();
-    benchmark::DoNotOptimize(sum_pixels(view.data, view.width, view.height, view.stride));
+    benchmark::DoNotOptimize(sum_pixels(floor_view.data, floor_view.width, floor_view.height, floor_view.stride));
     const Clock::time_point t3 = Clock::now();
     fc_s.push_back(seconds_between(t0, t1));
     floor_s.push_back(seconds_between(t2, t3));
@@ -123,6 +130,7 @@ void compare_with_opencv(benchmark::State& state, const Frame& frame, fastcorner
     }
     label += opencv == OpenCvMode::optimized ? " vs cv::FAST" : " vs cv::FAST setUseOptimized(false)";
   }
+  if (pool) label += ", frames from memory";
   state.SetLabel(label);
 }
 

@@ -17,6 +17,12 @@ namespace fastcorner_bench {
 
 enum class OpenCvMode { none, optimized, baseline };  // baseline: cv::setUseOptimized(false)
 
+// Where each timed frame comes from: the caches (the same frame every iteration, read by the
+// contenders just before), or memory, as a camera's or a file's does: every contender's every
+// frame is the next of enough copies of the photograph to fill 96 MB, more than the caches
+// hold, so none of them has read it before.
+enum class FrameSource { cached, memory };
+
 // One frame through fastcorner (options, kernel), then the same frame through cv::FAST (if
 // `opencv` != none and the options are 9_16 strict threshold-scored), then the floor read.
 // Counters: ms, MPix_s, keypoints, floor_ms, x_floor; with OpenCV also cv_ms, cv_MPix_s,
@@ -24,7 +30,7 @@ enum class OpenCvMode { none, optimized, baseline };  // baseline: cv::setUseOpt
 // over fastcorner's). A mismatch is reported in the label instead of a ratio.
 void compare_with_opencv(benchmark::State& state, const Frame& frame,
                          fastcorner::Options options, const std::string& kernel,
-                         OpenCvMode opencv);
+                         OpenCvMode opencv, FrameSource source = FrameSource::cached);
 
 // The same frame and options on one thread and on `threads` threads, alternately, and as a
 // yardstick the frame in `threads` bands on std::threads started per frame (detect_rows):

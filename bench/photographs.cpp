@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 
 #if defined(FASTCORNER_BENCH_IMAGEIO)
@@ -88,11 +89,31 @@ std::vector<Frame> load_frames(const std::string& dir) {
     }
     own.photo = std::filesystem::path(path).stem().string();
     own.size = std::to_string(own.width) + "x" + std::to_string(own.height) + "-own";
-    const struct { int w, h; } sizes[] = {{640, 480}, {1920, 1080}, {3840, 2160}};
+    // 64x48: a pyramid's top or a patch, narrower than a 512-bit block and its borders
+    // (70 pixels), so the kernels' narrow-row path is timed too
+    const struct { int w, h; } sizes[] = {{64, 48}, {640, 480}, {1920, 1080}, {3840, 2160}};
     for (const auto& s : sizes) frames.push_back(resample(own, s.w, s.h));
     frames.push_back(std::move(own));
   }
   return frames;
+}
+
+FramePool::FramePool(const fastcorner::ImageView& view) : view_(view) {
+  // the view's bytes: its rows at its stride, the last one only as wide as the image
+  const std::size_t bytes = static_cast<std::size_t>(view.stride) * static_cast<std::size_t>(view.height - 1) +
+                            static_cast<std::size_t>(view.width);
+  pitch_ = (bytes + 4095) / 4096 * 4096;
+  count_ = std::max<std::size_t>(3, (std::size_t{96} << 20) / pitch_);
+  storage_.resize(count_ * pitch_ + 4096);
+  std::uint8_t* first = storage_.data() + (4096 - reinterpret_cast<std::uintptr_t>(storage_.data()) % 4096) % 4096;
+  for (std::size_t i = 0; i < count_; ++i) std::memcpy(first + i * pitch_, view.data, bytes);
+  first_ = first;
+}
+
+fastcorner::ImageView FramePool::next() {
+  fastcorner::ImageView v = view_;
+  v.data = first_ + (next_++ % count_) * pitch_;
+  return v;
 }
 
 bool load_ab_frames(const std::vector<std::string>& paths, std::vector<Frame>& frames, std::string& error) {

@@ -30,14 +30,31 @@ bool load_gray_file(const std::string& path, Frame& out, std::string& error);
 // another size. The aspect ratio follows the target size.
 Frame resample(const Frame& source, int width, int height);
 
-// Every .png/.pgm/.jpg in `dir` (sorted by name), each at its own size and at 640x480,
-// 1920x1080 and 3840x2160. Errors go to stderr.
+// Every .png/.pgm/.jpg in `dir` (sorted by name), each at its own size and at 64x48,
+// 640x480, 1920x1080 and 3840x2160. Errors go to stderr.
 std::vector<Frame> load_frames(const std::string& dir);
 
 // The A/B tools' frames (tools/kernel_ab.cpp, tools/detector_loop.cpp): every file of `paths`
 // at its own size, then every one resampled to 1920x1080, named as load_frames names them.
 // False with the reason when a file cannot be read.
 bool load_ab_frames(const std::vector<std::string>& paths, std::vector<Frame>& frames, std::string& error);
+
+// Frames that come from memory rather than the caches, as a camera's or a file's do (the
+// harness's memory/ cases, detector_ab's FASTCORNER_AB_COLD): copies of a view, at least
+// 96 MB of them, each at its own 4 KB page (as a large malloc'd frame would be), handed out
+// round the pool, so that a copy read once is long gone from the caches when its turn comes
+// again.
+class FramePool {
+ public:
+  explicit FramePool(const fastcorner::ImageView& view);
+  fastcorner::ImageView next();  // the next copy
+
+ private:
+  fastcorner::ImageView view_;
+  std::vector<std::uint8_t> storage_;
+  const std::uint8_t* first_ = nullptr;
+  std::size_t pitch_ = 0, count_ = 0, next_ = 0;
+};
 
 }  // namespace fastcorner_bench
 

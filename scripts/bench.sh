@@ -2,7 +2,8 @@
 # bench.sh: the whole performance comparison on a fresh machine. Installs what is missing
 # (scripts/install-deps.sh core bench: compiler, CMake, Google Benchmark, OpenCV), builds the
 # harness in Release, runs it (fastcorner vs cv::FAST on every bundled photograph at its own
-# size, 640x480, 1920x1080 and 3840x2160; 1 vs 2 threads; every kernel at own size and
+# size, 64x48, 640x480, 1920x1080 and 3840x2160, with frames in the caches and from memory;
+# 1 vs 2 threads; every kernel at own size and
 # 1920x1080, 7_12 and 5_8 for the hand-written x86 kernels), writes
 # the Google Benchmark JSON to out/benchmarks.json and turns it into the tables and the plot
 # of docs/benchmarks.md and docs/benchmarks.svg.
@@ -16,7 +17,7 @@ echo "== building the harness in $build/"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DFASTCORNER_BUILD_TESTS=OFF >/dev/null
 cmake --build "$build" -j"$(nproc)" --target fastcorner_bench >/dev/null
 frames='([0-9]+x[0-9]+-own|1920x1080)'
-filter="^(headline|threads)/|^matrix/[^/]+/9_16/nms/[^/]+/$frames\$|^matrix/(sse2|avx2|avx512|avx512-vbmi2)/(7_12|5_8)/nms/[^/]+/$frames\$|^baseline/sse2/[^/]+/$frames\$"
+filter="^(headline|memory|threads)/|^matrix/[^/]+/9_16/nms/[^/]+/$frames\$|^matrix/(sse2|avx2|avx512|avx512-vbmi2)/(7_12|5_8)/nms/[^/]+/$frames\$|^baseline/sse2/[^/]+/$frames\$"
 mkdir -p out
 load_before=$(cut -d' ' -f1-3 /proc/loadavg)
 echo "== $build/bench/fastcorner_bench (a few minutes)"

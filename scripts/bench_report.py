@@ -328,6 +328,13 @@ def main():
                "reported only where the keypoints (points, order and responses) are identical. "
                "Floor = reading the frame once.", ""]
         md += headline_table(by_family["headline"]) + [""]
+    if "memory" in by_family:
+        md += ["### Frames from memory: fastcorner (default kernel) vs cv::FAST", "",
+               "The same, but every frame each contender reads (the floor's too) is the next "
+               "of enough copies of the photograph to fill 96 MB, more than the caches hold, "
+               "as a camera's or a file's frame comes from memory; above, each reads the frame "
+               "the others have just read.", ""]
+        md += headline_table(by_family["memory"]) + [""]
     if "threads" in by_family:
         md += ["### Threads: 1 vs 2", "",
                "Default kernel, same options, frames of 2 MP and more; all timed in the same "

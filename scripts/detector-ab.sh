@@ -13,14 +13,15 @@
 #
 # KERNEL: any name `fastcorner kernels` lists (default avx2); FASTCORNER_AB_ITERATIONS frames
 # per photograph and side (800; a quarter at 1920x1080); FASTCORNER_AB_THREADS fastcorner's
-# threads per frame (1). Needs OpenCV
+# threads per frame (1); FASTCORNER_AB_COLD=1 frames that come from memory, not the caches
+# (each timed frame a different copy of the photograph, 96 MB of them). Needs OpenCV
 # (scripts/install-deps.sh bench). Builds in build-ab/ (the current library, as
 # kernel-ab.sh) and build-ab/detector-ab-rev/ (REV's). The same tree on both sides gives
 # 0.99 to 1.00. Exits non-zero when the two revisions find different numbers of keypoints
 # on a frame.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-[ $# -ge 1 ] || { sed -n '2,21p' "$0"; exit 2; }
+[ $# -ge 1 ] || { sed -n '2,22p' "$0"; exit 2; }
 rev=$1
 shift
 [ $# -ge 1 ] || set -- avx2
@@ -53,7 +54,9 @@ shared "$old_src/build" "$build/detector_ab_old.so"
 
 status=0
 for kernel in "$@"; do
-  echo "$kernel, $pattern, t = 20, strict NMS, ${FASTCORNER_AB_THREADS:-1} thread(s), whole detector after a cv::FAST call on the frame;" \
+  when="after a cv::FAST call on the frame"
+  [ "${FASTCORNER_AB_COLD:-0}" = 0 ] || when="on frames from memory (FASTCORNER_AB_COLD)"
+  echo "$kernel, $pattern, t = 20, strict NMS, ${FASTCORNER_AB_THREADS:-1} thread(s), whole detector $when;" \
     "medians of $iterations paired frames (a quarter at 1920x1080)"
   "$build/detector_ab" "$build/detector_ab_old.so" "$build/detector_ab_new.so" "$kernel" "$pattern" \
     "$iterations" data/*.png || status=1

@@ -4,6 +4,9 @@
 //   detector_ab OLD.so NEW.so KERNEL PATTERN ITERATIONS IMAGE...     PATTERN: 9_16, 7_12, 5_8
 //
 // FASTCORNER_AB_THREADS=N runs fastcorner's frames on N threads (fc_options.threads; 1).
+// FASTCORNER_AB_COLD=1 times frames that come from memory instead, as a camera's or a file's
+// do: every timed frame is the next of enough copies of the photograph to fill 96 MB, more
+// than the caches hold, and no cv::FAST call comes before it.
 //
 // Each build is a shared object made from its libfastcorner.a, loaded with dlopen and driven
 // through the C API (fastcorner.h), so both are in the process at once and alternate
@@ -25,6 +28,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -87,6 +91,8 @@ int main(int argc, char** argv) {
   const int iterations = std::max(4, std::atoi(argv[5]));
   const char* threads_env = std::getenv("FASTCORNER_AB_THREADS");
   const int threads = threads_env != nullptr ? std::max(0, std::atoi(threads_env)) : 1;
+  const char* cold_env = std::getenv("FASTCORNER_AB_COLD");
+  const bool cold = cold_env != nullptr && std::atoi(cold_env) != 0;
   std::vector<fastcorner_bench::Frame> frames;
   std::string error;
   if (!fastcorner_bench::load_ab_frames(std::vector<std::string>(argv + 6, argv + argc), frames, error)) {
@@ -100,6 +106,9 @@ int main(int argc, char** argv) {
   double log_sum = 0;
   for (const fastcorner_bench::Frame& frame : frames) {
     const fc_image image{frame.pixels.data(), frame.width, frame.height, frame.width};
+    // cold: copies of the frame, each timed frame the next (none is in a cache by then)
+    std::unique_ptr<fastcorner_bench::FramePool> pool;
+    if (cold) pool = std::make_unique<fastcorner_bench::FramePool>(frame.view());
     const cv::Mat mat(frame.height, frame.width, CV_8UC1, const_cast<std::uint8_t*>(frame.pixels.data()),
                       static_cast<std::size_t>(frame.width));
     const bool own = frame.size.find("-own") != std::string::npos;
@@ -111,14 +120,18 @@ int main(int argc, char** argv) {
       for (int turn = 0; turn < 2; ++turn) {
         const int side = (it + turn) % 2;  // both orders, alternately
         Build& b = builds[side];
-        cv::FAST(mat, cv_keypoints, 20, true, cv_type);
+        fc_image timed = image;
+        if (pool)
+          timed.data = pool->next().data;
+        else
+          cv::FAST(mat, cv_keypoints, 20, true, cv_type);
         fc_options options = b.default_options();
         options.kernel = kernel;
         options.pattern = fc_type;
         options.threads = threads;
         fc_result result;
         const auto start = std::chrono::steady_clock::now();
-        b.detect(b.detector, &image, &options, out.data(), out.size(), &result);
+        b.detect(b.detector, &timed, &options, out.data(), out.size(), &result);
         t[side] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() * 1e3;
         if (result.status != FC_OK || std::string(result.kernel) != kernel) {
           std::fprintf(stderr, "detector_ab: %s: %s (kernel %s)\n", frame.photo.c_str(),
