@@ -45,10 +45,17 @@ void keep_strict_steps(const std::uint8_t* const* at, int count, std::ptrdiff_t 
   _mm256_zeroupper();
 }
 
+// Each word's bits gather in a register (src/avx512/suppress_avx512.cpp says why).
 void mark_nonzero_steps(const std::uint8_t* row, int count, std::uint64_t* words) {
-  for (int b = 0; b < count; ++b) {
-    const __m256i any = _mm256_or_si256(load(row + 64 * b), load(row + 64 * b + 32));
-    words[b / 64] |= std::uint64_t{!_mm256_testz_si256(any, any)} << (b % 64);
+  for (int w = 0; 64 * w < count; ++w) {
+    const int steps = count - 64 * w < 64 ? count - 64 * w : 64;
+    const std::uint8_t* at = row + 4096 * w;
+    std::uint64_t bits = 0;
+    for (int b = 0; b < steps; ++b) {
+      const __m256i any = _mm256_or_si256(load(at + 64 * b), load(at + 64 * b + 32));
+      bits |= std::uint64_t{!_mm256_testz_si256(any, any)} << b;
+    }
+    words[w] |= bits;
   }
   _mm256_zeroupper();
 }

@@ -35,10 +35,20 @@ void keep_strict_steps(const std::uint8_t* const* at, int count, std::ptrdiff_t 
   _mm256_zeroupper();
 }
 
+// A word's bits gather in a register and go to memory once: an OR into memory per step
+// (words may alias row, as far as the compiler knows) chained each step to the one before
+// through store forwarding, about 5 cycles a step on the Xeon of the twenty-first session
+// (docs/kernels-x86.md).
 void mark_nonzero_steps(const std::uint8_t* row, int count, std::uint64_t* words) {
-  for (int b = 0; b < count; ++b) {
-    const __m512i v = load(row + 64 * b);
-    words[b / 64] |= std::uint64_t{_mm512_test_epi8_mask(v, v) != 0} << (b % 64);
+  for (int w = 0; 64 * w < count; ++w) {
+    const int steps = count - 64 * w < 64 ? count - 64 * w : 64;
+    const std::uint8_t* at = row + 4096 * w;
+    std::uint64_t bits = 0;
+    for (int b = 0; b < steps; ++b) {
+      const __m512i v = load(at + 64 * b);
+      bits |= std::uint64_t{_mm512_test_epi8_mask(v, v) != 0} << b;
+    }
+    words[w] |= bits;
   }
   _mm256_zeroupper();
 }

@@ -232,9 +232,15 @@ int list_survivors(const StepBatch& batch, int offset, Keypoint* out) noexcept {
   return n;
 }
 
+// Each word's bits gather in a register (src/avx512/suppress_avx512.cpp says why).
 void mark_nonzero_steps_baseline(const std::uint8_t* row, int count, std::uint64_t* words) noexcept {
-  for (int b = 0; b < count; ++b)
-    words[b / 64] |= std::uint64_t{!stretch_is_zero(row + 64 * b)} << (b % 64);
+  for (int w = 0; 64 * w < count; ++w) {
+    const int steps = count - 64 * w < 64 ? count - 64 * w : 64;
+    const std::uint8_t* at = row + 4096 * w;
+    std::uint64_t bits = 0;
+    for (int b = 0; b < steps; ++b) bits |= std::uint64_t{!stretch_is_zero(at + 64 * b)} << b;
+    words[w] |= bits;
+  }
 }
 
 StrictNms default_strict_nms() noexcept {
