@@ -3,9 +3,9 @@
 # repository: eight of OpenCV's sample photographs (Debian 12's opencv-doc package, fetched
 # with `apt-get download` and unpacked into out/unbundled/, not installed), each at its own
 # size and resampled to 1920x1080, as scripts/bench.sh does with the bundled ones. Runs the
-# 9_16 cases of avx2, avx512 and sse2, the sse2 baseline, and 7_12 and 5_8 for avx2 and
-# avx512; writes out/benchmarks-unbundled.json and the results part of
-# docs/benchmarks-unbundled.md. Needs the network once (the package is 96 MB).
+# 9_16 cases of avx2, avx512, avx512-vbmi2 (the default on Intel CPUs) and sse2, the sse2
+# baseline, and 7_12 and 5_8 for avx2 and avx512; writes out/benchmarks-unbundled.json and
+# the results part of docs/benchmarks-unbundled.md. Needs the network once (the package is 96 MB).
 # Usage: scripts/bench-unbundled.sh [extra fastcorner_bench arguments]
 # Environment: FASTCORNER_BENCH_BUILD (build directory, default build-bench).
 set -euo pipefail
@@ -29,7 +29,7 @@ echo "== building the harness in $build/"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DFASTCORNER_BUILD_TESTS=OFF >/dev/null
 cmake --build "$build" -j"$(nproc)" --target fastcorner_bench >/dev/null
 frames='([0-9]+x[0-9]+-own|1920x1080)'
-filter="^matrix/(avx2|avx512|sse2)/9_16/nms/[^/]+/$frames\$|^matrix/(avx2|avx512)/(7_12|5_8)/nms/[^/]+/$frames\$|^baseline/sse2/[^/]+/$frames\$"
+filter="^matrix/(avx2|avx512|avx512-vbmi2|sse2)/9_16/nms/[^/]+/$frames\$|^matrix/(avx2|avx512)/(7_12|5_8)/nms/[^/]+/$frames\$|^baseline/sse2/[^/]+/$frames\$"
 load_before=$(cut -d' ' -f1-3 /proc/loadavg)
 echo "== $build/bench/fastcorner_bench on $dir/photos (a few minutes)"
 "$build/bench/fastcorner_bench" --images="$dir/photos" --benchmark_filter="$filter" \
