@@ -5,7 +5,8 @@
 # size and resampled to 1920x1080, as scripts/bench.sh does with the bundled ones. Runs the
 # 9_16 cases of avx2, avx512, avx512-vbmi2 (the default on Intel CPUs) and sse2, the sse2
 # baseline, and 7_12 and 5_8 for avx2 and avx512; writes out/benchmarks-unbundled.json and
-# the results part of docs/benchmarks-unbundled.md. Needs the network once (the package is 96 MB).
+# the results part of docs/benchmarks-unbundled.md. Needs the network once (the package is
+# 96 MB).
 # Usage: scripts/bench-unbundled.sh [extra fastcorner_bench arguments]
 # Environment: FASTCORNER_BENCH_BUILD (build directory, default build-bench).
 set -euo pipefail
