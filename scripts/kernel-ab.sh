@@ -49,6 +49,6 @@ compile_old -mavx512f -mavx512bw -mavx512vbmi -mavx512vbmi2 -mpopcnt src/avx512/
   -lpthread -o "$build/kernel_ab"
 status=0
 for kernel in "$@"; do
-  "$build/kernel_ab" "$kernel" "${FASTCORNER_AB_ITERATIONS:-400}" data/*.png || status=1
+  "$build/kernel_ab" "$kernel" "${FASTCORNER_AB_ITERATIONS:-400}" ${FASTCORNER_AB_IMAGES:-data/*.png} || status=1
 done
 exit $status

@@ -37,12 +37,22 @@ struct O {
   }
   // The pixels dx away on the same row as the vector `at`, from the vectors before, at and
   // after it (vperm2i128 + vpalignr, off ports 0 and 1, instead of a load that may split).
-  enum { kShiftedRows = 1 };
+  // `straddle(a, b)` is the vector half a vector on from a (a's high lane, b's low one); a
+  // shift right needs the one after `at`, a shift left the one before it, and in the
+  // interior of a row that is the previous block's one after (kRollingStraddle: one
+  // vperm2i128 a block instead of two; for_each_cardinal_block).
+  enum { kShiftedRows = 1, kRollingStraddle = 1 };
+  static V straddle(V a, V b) { return _mm256_permute2x128_si256(a, b, 0x21); }
+  template <int dx>
+  static V shifted_by(V straddle_before, V at, V straddle_after) {
+    static_assert(dx != 0 && dx > -16 && dx < 16, "a shift inside one 16-byte lane");
+    if (dx > 0) return _mm256_alignr_epi8(straddle_after, at, dx > 0 ? dx : 1);
+    return _mm256_alignr_epi8(at, straddle_before, dx < 0 ? 16 + dx : 1);
+  }
   template <int dx>
   static V shifted(V before, V at, V after) {
-    static_assert(dx != 0 && dx > -16 && dx < 16, "a shift inside one 16-byte lane");
-    if (dx > 0) return _mm256_alignr_epi8(_mm256_permute2x128_si256(at, after, 0x21), at, dx > 0 ? dx : 1);
-    return _mm256_alignr_epi8(at, _mm256_permute2x128_si256(before, at, 0x21), dx < 0 ? 16 + dx : 1);
+    return dx > 0 ? shifted_by<dx>(at, at, straddle(at, after))
+                  : shifted_by<dx>(straddle(before, at), at, at);
   }
   // count + (v != 0) in two instructions: vptest against zero (a register the caller keeps)
   // sets the carry iff v is zero, and sbb adds 1 - carry. (From the intrinsics GCC makes a

@@ -20,7 +20,9 @@ struct Avx512Ops {
   static V bit_or(V a, V b) { return _mm512_or_si512(a, b); }
   static V bit_xor(V a, V b) { return _mm512_xor_si512(a, b); }
   static V at_least(V a, V b) { return _mm512_movm_epi8(_mm512_cmpge_epu8_mask(a, b)); }  // 0xff where a >= b
-  enum { kShiftedRows = 1 };  // stage 1 beside the centre from aligned vectors
+  // stage 1 beside the centre from aligned vectors; the shifts by 16 bytes before and after
+  // a vector differ at 512 bits, so they do not roll from block to block (as in avx2)
+  enum { kShiftedRows = 1, kRollingStraddle = 0 };
   // The pixels dx away on the same row as the vector `at`, from the vectors before, at and
   // after it (valignq + vpalignr, both on port 5, instead of a split load).
   template <int dx>

@@ -192,7 +192,9 @@ __attribute__((always_inline)) inline void cardinal_inputs(const RowWindow<N>& w
 #ifndef FASTCORNER_X86_INTERIOR_UNROLL
 #define FASTCORNER_X86_INTERIOR_UNROLL 1
 #endif
-template <int N, class F>
+// (Ops is O, as a template parameter so that the kernels whose shifts do not roll need not
+// spell straddle and shifted_by.)
+template <int N, class F, class Ops = O>
 __attribute__((always_inline)) inline void for_each_cardinal_block(const RowWindow<N>& w,
                                                                    int from, int to, F f) {
   using V = typename O::V;
@@ -210,14 +212,31 @@ __attribute__((always_inline)) inline void for_each_cardinal_block(const RowWind
     if (x < interior_end) {
       const std::uint8_t* centre = w.row[Circle<N>::kRadius];
       V before = O::load(centre + x - W), at = O::load(centre + x);
-      FASTCORNER_X86_UNROLL(FASTCORNER_X86_INTERIOR_UNROLL)
-      for (; x < interior_end; x += W) {
-        __builtin_prefetch(w.ahead + x);
-        const V after = O::load(centre + x + W);
-        f(x, at, load_ring<N, 0>(w, x), O::template shifted<Circle<N>::dx[q]>(before, at, after),
-          load_ring<N, 2 * q>(w, x), O::template shifted<Circle<N>::dx[3 * q]>(before, at, after));
-        before = at;
-        at = after;
+      if constexpr (Ops::kRollingStraddle) {
+        // the straddle before this block is the one after the block before
+        V straddle_before = Ops::straddle(before, at);
+        FASTCORNER_X86_UNROLL(FASTCORNER_X86_INTERIOR_UNROLL)
+        for (; x < interior_end; x += W) {
+          __builtin_prefetch(w.ahead + x);
+          const V after = Ops::load(centre + x + W);
+          const V straddle_after = Ops::straddle(at, after);
+          f(x, at, load_ring<N, 0>(w, x),
+            Ops::template shifted_by<Circle<N>::dx[q]>(straddle_before, at, straddle_after),
+            load_ring<N, 2 * q>(w, x),
+            Ops::template shifted_by<Circle<N>::dx[3 * q]>(straddle_before, at, straddle_after));
+          straddle_before = straddle_after;
+          at = after;
+        }
+      } else {
+        FASTCORNER_X86_UNROLL(FASTCORNER_X86_INTERIOR_UNROLL)
+        for (; x < interior_end; x += W) {
+          __builtin_prefetch(w.ahead + x);
+          const V after = O::load(centre + x + W);
+          f(x, at, load_ring<N, 0>(w, x), O::template shifted<Circle<N>::dx[q]>(before, at, after),
+            load_ring<N, 2 * q>(w, x), O::template shifted<Circle<N>::dx[3 * q]>(before, at, after));
+          before = at;
+          at = after;
+        }
       }
     }
   }
