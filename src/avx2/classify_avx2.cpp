@@ -19,6 +19,7 @@ namespace {
 struct O {
   using V = __m256i;
   enum { kLanes = 32, kMaskCompares = 0 };  // no mask registers
+  enum { kThresholdLast = 1 };  // stage 1's threshold after the differences (cardinal_keys)
   static V load(const std::uint8_t* p) { return _mm256_loadu_si256(reinterpret_cast<const V*>(p)); }
   static void store(std::uint8_t* p, V v) { _mm256_storeu_si256(reinterpret_cast<V*>(p), v); }
   static V zero() { return _mm256_setzero_si256(); }

@@ -34,6 +34,7 @@ struct Avx512Ops {
     return _mm512_alignr_epi8(at, _mm512_maskz_alignr_epi64(0xff, at, before, 6), dx < 0 ? 16 + dx : 1);
   }
   enum { kMaskCompares = 1 };
+  enum { kThresholdLast = 0 };  // (cardinal_keys: unused, stage 1 compares into masks)
   // Stage 1's last step straight into masks: the lanes whose bright key is above p + t or
   // whose dark key is below p - t, one compare each. (Until the twelfth session 9_16 went
   // through two compares per polarity, the second masked by the first, to leave the one

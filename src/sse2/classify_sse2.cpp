@@ -21,6 +21,7 @@ struct O {
   enum { kMaskCompares = 0 };        // no mask registers
   // SSE2 has no byte-wise alignr: stage 1 loads x - 3 and x + 3 (shifted is never called).
   enum { kShiftedRows = 0, kRollingStraddle = 0 };
+  enum { kThresholdLast = 0 };  // stage 1 against p + t and p - t (cardinal_keys)
   template <int dx>
   static V shifted(V, V at, V) { return at; }
   static V load(const std::uint8_t* p) { return _mm_loadu_si128(reinterpret_cast<const V*>(p)); }

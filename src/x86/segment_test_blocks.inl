@@ -271,8 +271,16 @@ __attribute__((always_inline)) inline typename O::V cardinal_keys(typename O::V 
                                                                   typename O::V tv) {
   typename O::V bright_key, dark_key;  // the test passes for a lane iff key > p + t (key < p - t)
   cardinal_key_pair<N, n>(a, b, c, d, bright_key, dark_key);
-  // An OR, not a max: only "non-zero" matters, and logic issues on more ports than max.
-  return O::bit_or(O::subs(bright_key, O::adds(p, tv)), O::subs(O::subs(p, tv), dark_key));
+  if constexpr (O::kThresholdLast) {
+    // key - p > t or p - key > t: three saturating operations instead of four, on the one
+    // pair of ports of the Zen 5 that has them (avx2 0.97 to 0.99 at 1920x1080, 1.00 to 1.01
+    // at own size, twenty-second session; sse2, which loads the pixels beside the centre
+    // instead of shifting them, 1.03 to 1.07)
+    return O::subs(O::max(O::subs(bright_key, p), O::subs(p, dark_key)), tv);
+  } else {
+    // An OR, not a max: only "non-zero" matters, and logic issues on more ports than max.
+    return O::bit_or(O::subs(bright_key, O::adds(p, tv)), O::subs(O::subs(p, tv), dark_key));
+  }
 }
 // Stage 1 as a mask of candidate lanes, in the kernels with mask registers
 // (O::kMaskCompares): the keys' last test is a compare into a mask per polarity
