@@ -12,8 +12,9 @@
 # directories (checked to give 1.00 when REV is the tree itself) and the entry renamed
 # classify_band_old, against this tree's src/core, so REV must have the same
 # src/core/kernel.hpp (checked). Builds in build-ab/ (FASTCORNER_AB_BUILD);
-# FASTCORNER_AB_ITERATIONS frames per photograph (400). Exits non-zero when the two
-# revisions' strength maps differ on any frame.
+# FASTCORNER_AB_ITERATIONS frames per photograph (400); FASTCORNER_AB_IMAGES the photographs
+# (data/*.png; for example "out/unbundled/photos/*.jpg", which scripts/bench-unbundled.sh
+# fetches). Exits non-zero when the two revisions' strength maps differ on any frame.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ $# -ge 1 ] || { sed -n '2,16p' "$0"; exit 2; }
