@@ -59,6 +59,6 @@ for kernel in "$@"; do
   echo "$kernel, $pattern, t = 20, strict NMS, ${FASTCORNER_AB_THREADS:-1} thread(s), whole detector $when;" \
     "medians of $iterations paired frames (a quarter at 1920x1080)"
   "$build/detector_ab" "$build/detector_ab_old.so" "$build/detector_ab_new.so" "$kernel" "$pattern" \
-    "$iterations" data/*.png || status=1
+    "$iterations" ${FASTCORNER_AB_IMAGES:-data/*.png} || status=1
 done
 exit $status

@@ -3,7 +3,7 @@
 //
 // "Any lane non-zero" is one vptest; "keep lanes where m != 0" a compare with zero and an
 // andnot (AVX2 has no unsigned byte compare and no mask registers).
-#define FASTCORNER_X86_INTERIOR_UNROLL 4  // segment_test_blocks.inl, for_each_cardinal_block
+#define FASTCORNER_X86_INTERIOR_UNROLL 8  // segment_test_blocks.inl, for_each_cardinal_block
 #include <immintrin.h>
 
 #include <utility>  // std::integer_sequence: compile time only, no code

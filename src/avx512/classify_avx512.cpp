@@ -16,7 +16,7 @@ namespace {
 
 struct O : Avx512Ops {};
 
-#define FASTCORNER_X86_INTERIOR_UNROLL 4  // segment_test_blocks.inl, for_each_cardinal_block
+#define FASTCORNER_X86_INTERIOR_UNROLL 8  // segment_test_blocks.inl, for_each_cardinal_block
 #include "../x86/segment_test_blocks.inl"
 
 }  // namespace

@@ -60,7 +60,7 @@ struct O : Avx512Ops {
   static void store_lanes(std::uint8_t* p, std::uint64_t lanes, V v) { _mm512_mask_storeu_epi8(p, lanes, v); }
 };
 
-#define FASTCORNER_X86_INTERIOR_UNROLL 4  // segment_test_blocks.inl, for_each_cardinal_block
+#define FASTCORNER_X86_INTERIOR_UNROLL 8  // segment_test_blocks.inl, for_each_cardinal_block
 #include "../x86/segment_test_blocks.inl"
 
 }  // namespace

@@ -185,8 +185,10 @@ __attribute__((always_inline)) inline void cardinal_inputs(const RowWindow<N>& w
 // took 0.90 to 0.94 of the time (ninth session, docs/kernels-x86.md), and avx2's kernel
 // 0.988 once stage 1's count was two instructions (thirteenth session); four times instead
 // of twice, avx2 0.981 to 0.985, avx512 0.979 and 0.984, avx512-vbmi2 0.924 to 0.958
-// (eight times: avx2 0.98 still; fourteenth session). The loop is near the front end's and
-// the vector side's limits together, so fewer instructions around the test count.
+// (fourteenth session); eight times instead of four, once avx2's loop rolled its straddle
+// (twenty-second session), avx2 0.90 to 0.97 at 1920x1080 and the 512-bit kernels 0.93 to
+// 0.99 (whole detector; own size within 1%). The loop is near the front end's and the
+// vector side's limits together, so fewer instructions around the test count.
 #define FASTCORNER_X86_PRAGMA(x) _Pragma(#x)
 #define FASTCORNER_X86_UNROLL(n) FASTCORNER_X86_PRAGMA(GCC unroll n)
 #ifndef FASTCORNER_X86_INTERIOR_UNROLL
