@@ -14,7 +14,9 @@
 # KERNEL: any name `fastcorner kernels` lists (default avx2); FASTCORNER_AB_ITERATIONS frames
 # per photograph and side (800; a quarter at 1920x1080); FASTCORNER_AB_THREADS fastcorner's
 # threads per frame (1); FASTCORNER_AB_COLD=1 frames that come from memory, not the caches
-# (each timed frame a different copy of the photograph, 96 MB of them). Needs OpenCV
+# (each timed frame a different copy of the photograph, 96 MB of them); FASTCORNER_AB_IMAGES
+# the photographs (data/*.png; for example "out/unbundled/photos/*.jpg", which
+# scripts/bench-unbundled.sh fetches). Needs OpenCV
 # (scripts/install-deps.sh bench). Builds in build-ab/ (the current library, as
 # kernel-ab.sh) and build-ab/detector-ab-rev/ (REV's). The same tree on both sides gives
 # 0.99 to 1.00. Exits non-zero when the two revisions find different numbers of keypoints
