@@ -44,6 +44,7 @@ struct O {
   }
 };
 
+#define FASTCORNER_X86_INTERIOR_UNROLL 8  // segment_test_blocks.inl, for_each_cardinal_block
 #include "../x86/segment_test_blocks.inl"
 
 }  // namespace

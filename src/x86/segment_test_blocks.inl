@@ -242,6 +242,12 @@ __attribute__((always_inline)) inline void for_each_cardinal_block(const RowWind
       }
     }
   }
+  if constexpr (!O::kShiftedRows) {
+    // SSE2, whose every block loads its inputs: unrolled eight times, sse2's whole detector
+    // 0.94 to 0.97 at 1920x1080 and 0.98 at own size (twenty-second session)
+    FASTCORNER_X86_UNROLL(FASTCORNER_X86_INTERIOR_UNROLL)
+    for (; x < to; x += W) one_block(x);
+  }
   for (; x < to; x += W) one_block(x);
 }
 
