@@ -327,7 +327,9 @@ bool bmp_raster_fits(const std::uint8_t* b, std::size_t size, std::string& error
     for (int k = bytes - 1; k >= 0; --k) v = v << 8 | (at + k < size ? b[at + k] : 0u);
     return v;
   };
-  if (size < 30) return true;  // stb finds the header short
+  // No early way out for a short file: stb reads the bytes past its end as zeros too, and an
+  // OS/2 header ends at byte 26 (the fuzzer's 28 bytes declared 65,289 x 7,168 pixels of 8
+  // bits, which stb expanded to 1.4 GB of RGB). le() reads missing bytes as zeros as stb does.
   const std::uint64_t offset = le(10, 4), header = le(14, 4);
   std::uint64_t width, height, bpp;
   std::int32_t compression = 0;
