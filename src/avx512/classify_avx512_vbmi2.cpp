@@ -34,6 +34,15 @@ struct O : Avx512Ops {
   static V merge_lanes(V into, std::uint64_t where, V from, V v) {
     return _mm512_mask_permutexvar_epi8(into, where, from, v);
   }
+  // byte i of a two-table permute's index: i + dx of before:at:after (dx < 0) or of at:after
+  struct alignas(64) ShiftIndex {
+    std::uint8_t byte[64];
+    static constexpr ShiftIndex of(int dx) {
+      ShiftIndex index{};
+      for (int i = 0; i < 64; ++i) index.byte[i] = static_cast<std::uint8_t>((dx > 0 ? 0 : 64) + i + dx);
+      return index;
+    }
+  };
   // Stage 1's pixels beside the centre as one two-table byte permute (VBMI) each, instead of
   // Avx512Ops' valignq and vpalignr: byte i of the result is byte i + dx of before:at:after
   // (kernel-ab 0.974 on the Zen 5, 0.95 to 0.98 at 1920x1080; the same in `avx512`, were it
@@ -41,18 +50,8 @@ struct O : Avx512Ops {
   template <int dx>
   static V shifted(V before, V at, V after) {
     static_assert(dx != 0 && dx > -64 && dx < 64, "a shift inside the vectors beside");
-    alignas(64) static constexpr std::uint8_t kIndex[64] = {
-#define FASTCORNER_SHIFT_INDEX(i) static_cast<std::uint8_t>((dx > 0 ? 0 : 64) + (i) + dx)
-#define FASTCORNER_SHIFT_INDEX8(i)                                                        \
-  FASTCORNER_SHIFT_INDEX(i), FASTCORNER_SHIFT_INDEX(i + 1), FASTCORNER_SHIFT_INDEX(i + 2), \
-      FASTCORNER_SHIFT_INDEX(i + 3), FASTCORNER_SHIFT_INDEX(i + 4), FASTCORNER_SHIFT_INDEX(i + 5), \
-      FASTCORNER_SHIFT_INDEX(i + 6), FASTCORNER_SHIFT_INDEX(i + 7)
-        FASTCORNER_SHIFT_INDEX8(0),  FASTCORNER_SHIFT_INDEX8(8),  FASTCORNER_SHIFT_INDEX8(16),
-        FASTCORNER_SHIFT_INDEX8(24), FASTCORNER_SHIFT_INDEX8(32), FASTCORNER_SHIFT_INDEX8(40),
-        FASTCORNER_SHIFT_INDEX8(48), FASTCORNER_SHIFT_INDEX8(56)};
-#undef FASTCORNER_SHIFT_INDEX8
-#undef FASTCORNER_SHIFT_INDEX
-    const V index = _mm512_load_si512(kIndex);
+    static constexpr ShiftIndex kIndex = ShiftIndex::of(dx);
+    const V index = _mm512_load_si512(kIndex.byte);
     return dx > 0 ? _mm512_permutex2var_epi8(at, index, after) : _mm512_permutex2var_epi8(before, index, at);
   }
   static V expand(std::uint64_t lanes, V v) { return _mm512_maskz_expand_epi8(lanes, v); }

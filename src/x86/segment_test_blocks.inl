@@ -247,8 +247,9 @@ __attribute__((always_inline)) inline void for_each_cardinal_block(const RowWind
     // 0.94 to 0.97 at 1920x1080 and 0.98 at own size (twenty-second session)
     FASTCORNER_X86_UNROLL(FASTCORNER_X86_INTERIOR_UNROLL)
     for (; x < to; x += W) one_block(x);
+  } else {
+    for (; x < to; x += W) one_block(x);  // the blocks past shifted_end
   }
-  for (; x < to; x += W) one_block(x);
 }
 
 // Stage 1, the cardinal pre-test of the W pixels starting at x: a necessary condition on
