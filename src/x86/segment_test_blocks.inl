@@ -230,12 +230,29 @@ __attribute__((always_inline)) inline void for_each_cardinal_block(const RowWind
           at = after;
         }
       } else {
-        FASTCORNER_X86_UNROLL(FASTCORNER_X86_INTERIOR_UNROLL)
+        // One block from the vectors before and at it; it loads the one after it.
+        auto rolling_block = [&](int bx, V v_before, V v_at, V& v_after) __attribute__((always_inline)) {
+          __builtin_prefetch(w.ahead + bx);
+          v_after = O::load(centre + bx + W);
+          f(bx, v_at, load_ring<N, 0>(w, bx),
+            O::template shifted<Circle<N>::dx[q]>(v_before, v_at, v_after), load_ring<N, 2 * q>(w, bx),
+            O::template shifted<Circle<N>::dx[3 * q]>(v_before, v_at, v_after));
+        };
+        // Three blocks per step, the vectors rotating through three variables, so that the
+        // loop carries them with no register copy: one block per step (before = at, at =
+        // after) left two vmovdqa64 per block, as GCC does not rename across the copies it
+        // unrolls, and without them avx512's frame where nothing passes stage 1 took 0.91 of
+        // the time, its whole detector 0.96 to 0.98 at 1920x1080 (twenty-third session).
+        FASTCORNER_X86_UNROLL(FASTCORNER_X86_INTERIOR_UNROLL / 3)
+        for (; x + 2 * W < interior_end; x += 3 * W) {
+          V third;
+          rolling_block(x, before, at, third);
+          rolling_block(x + W, at, third, before);
+          rolling_block(x + 2 * W, third, before, at);  // leaves before and at for x + 3W
+        }
         for (; x < interior_end; x += W) {
-          __builtin_prefetch(w.ahead + x);
-          const V after = O::load(centre + x + W);
-          f(x, at, load_ring<N, 0>(w, x), O::template shifted<Circle<N>::dx[q]>(before, at, after),
-            load_ring<N, 2 * q>(w, x), O::template shifted<Circle<N>::dx[3 * q]>(before, at, after));
+          V after;
+          rolling_block(x, before, at, after);
           before = at;
           at = after;
         }
