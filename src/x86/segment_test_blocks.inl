@@ -662,7 +662,7 @@ __attribute__((noinline)) void test_chunk(CompactChunk<N>& c, typename O::V tv) 
     }
     // The lines in registers at the end of each block: without this GCC kept three of them in
     // other registers on the path of a full line and copied six vectors per block back and
-    // forth (vmovdqa64, which this Zen 5 does not rename away): kernel alone 0.965, whole
+    // forth (vmovdqa64, not free on this Zen 5): kernel alone 0.965, whole
     // detector 0.97 to 0.985 at 1920x1080 (twenty-third session).
 #pragma GCC unroll 17
     for (int k = 0; k <= N; ++k) line[k] = in_register(line[k]);
