@@ -188,7 +188,9 @@ __attribute__((always_inline)) inline void cardinal_inputs(const RowWindow<N>& w
 // (fourteenth session); eight times instead of four, once avx2's loop rolled its straddle
 // (twenty-second session), avx2 0.90 to 0.97 at 1920x1080 and the 512-bit kernels 0.93 to
 // 0.99 (whole detector; own size within 1%). The loop is near the front end's and the
-// vector side's limits together, so fewer instructions around the test count.
+// vector side's limits together, so fewer instructions around the test count. The 512-bit
+// kernels' loop takes three blocks a step (twenty-third session), so eight becomes six;
+// nine measured the same.
 #define FASTCORNER_X86_PRAGMA(x) _Pragma(#x)
 #define FASTCORNER_X86_UNROLL(n) FASTCORNER_X86_PRAGMA(GCC unroll n)
 #ifndef FASTCORNER_X86_INTERIOR_UNROLL
