@@ -41,6 +41,15 @@ struct Avx512Ops {
   // 512-bit min/max port of the Xeon; on the Zen 5 min/max issue on four ports and compares
   // into masks on two, and the two compares fewer took avx512 0.967 and avx512-vbmi2 0.974
   // of the kernel's time.)
+  // count + (some lane beyond): kortestq on the two masks, instead of an OR of the masks,
+  // a move out and a compare
+  static long count_beyond(long count, V bright_key, V dark_key, V p, V tv) {
+    const __mmask64 bright = _mm512_cmpgt_epu8_mask(bright_key, adds(p, tv));
+    const __mmask64 dark = _mm512_cmplt_epu8_mask(dark_key, subs(p, tv));
+    bool any;
+    __asm__("kortestq %2, %1" : "=@ccnz"(any) : "k"(bright), "k"(dark));
+    return count + any;
+  }
   static std::uint64_t lanes_beyond(V bright_key, V dark_key, V p, V tv) {
     return _mm512_cmpgt_epu8_mask(bright_key, adds(p, tv)) | _mm512_cmplt_epu8_mask(dark_key, subs(p, tv));
   }

@@ -323,6 +323,14 @@ __attribute__((always_inline)) inline std::uint64_t cardinal_lanes(typename O::V
   cardinal_key_pair<N, n>(a, b, c, d, bright_key, dark_key);
   return Ops::lanes_beyond(bright_key, dark_key, p, tv);
 }
+template <int N, int n, class Ops = O>
+__attribute__((always_inline)) inline long count_beyond(long count, typename O::V p, typename O::V a,
+                                                        typename O::V b, typename O::V c,
+                                                        typename O::V d, typename O::V tv) {
+  typename O::V bright_key, dark_key;
+  cardinal_key_pair<N, n>(a, b, c, d, bright_key, dark_key);
+  return Ops::count_beyond(count, bright_key, dark_key, p, tv);
+}
 // Stage 2, on the blocks stage 1 let through: a stronger necessary condition per polarity
 // from all N ring pixels, at a third of the cost of the exact test. Any N/2 contiguous ring
 // pixels hold exactly one of each opposite pair (k, k + N/2), and an arc of n > N/2 also holds
@@ -484,7 +492,7 @@ __attribute__((always_inline)) inline void run_stage_lists(const RowWindow<N>& w
         listed = count_nonzero(listed, keys, zero);
       } else {
         candidate_at[listed] = x;
-        listed += cardinal_lanes<N, n>(p, a, b, c, d, tv) != 0;
+        listed = count_beyond<N, n>(listed, p, a, b, c, d, tv);
       }
     };
     auto list_block_at = [&](int x) __attribute__((always_inline)) {
