@@ -323,6 +323,8 @@ __attribute__((always_inline)) inline std::uint64_t cardinal_lanes(typename O::V
   cardinal_key_pair<N, n>(a, b, c, d, bright_key, dark_key);
   return Ops::lanes_beyond(bright_key, dark_key, p, tv);
 }
+// Stage 1's count, advanced where some lane passes, in the kernels with masks
+// (O::count_beyond: one kortestq on the two polarities' masks).
 template <int N, int n, class Ops = O>
 __attribute__((always_inline)) inline long count_beyond(long count, typename O::V p, typename O::V a,
                                                         typename O::V b, typename O::V c,
