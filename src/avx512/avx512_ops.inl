@@ -35,30 +35,32 @@ struct Avx512Ops {
   }
   enum { kMaskCompares = 1 };
   enum { kThresholdLast = 0 };  // (cardinal_keys: unused, stage 1 compares into masks)
-  // Stage 1's last step straight into masks: the lanes whose bright key is above p + t or
-  // whose dark key is below p - t, one compare each. (Until the twelfth session 9_16 went
-  // through two compares per polarity, the second masked by the first, to leave the one
-  // 512-bit min/max port of the Xeon; on the Zen 5 min/max issue on four ports and compares
-  // into masks on two, and the two compares fewer took avx512 0.967 and avx512-vbmi2 0.974
-  // of the kernel's time.)
-  // count + (some lane beyond): kortestq on the two masks, instead of an OR of the masks,
-  // a move out and a compare
+  // The lanes whose bright key is above p + t, and those whose dark key is below p - t: one
+  // compare into a mask each, the last step of stages 1 and 2.
+  static __mmask64 bright_beyond(V bright_key, V p, V tv) { return _mm512_cmpgt_epu8_mask(bright_key, adds(p, tv)); }
+  static __mmask64 dark_beyond(V dark_key, V p, V tv) { return _mm512_cmplt_epu8_mask(dark_key, subs(p, tv)); }
+  // Stage 1's last step straight into masks. (Until the twelfth session 9_16 went through two
+  // compares per polarity, the second masked by the first, to leave the one 512-bit min/max
+  // port of the Xeon; on the Zen 5 min/max issue on four ports and compares into masks on
+  // two, and the two compares fewer took avx512 0.967 and avx512-vbmi2 0.974 of the kernel's
+  // time.) The lanes of either polarity:
+  static std::uint64_t lanes_beyond(V bright_key, V dark_key, V p, V tv) {
+    return bright_beyond(bright_key, p, tv) | dark_beyond(dark_key, p, tv);
+  }
+  // count + (some lane of either polarity), from kortestq on the two masks instead of their
+  // OR, a move out and a compare
   static long count_beyond(long count, V bright_key, V dark_key, V p, V tv) {
-    const __mmask64 bright = _mm512_cmpgt_epu8_mask(bright_key, adds(p, tv));
-    const __mmask64 dark = _mm512_cmplt_epu8_mask(dark_key, subs(p, tv));
+    const __mmask64 bright = bright_beyond(bright_key, p, tv), dark = dark_beyond(dark_key, p, tv);
     bool any;
     __asm__("kortestq %2, %1" : "=@ccnz"(any) : "k"(bright), "k"(dark));
     return count + any;
   }
-  static std::uint64_t lanes_beyond(V bright_key, V dark_key, V p, V tv) {
-    return _mm512_cmpgt_epu8_mask(bright_key, adds(p, tv)) | _mm512_cmplt_epu8_mask(dark_key, subs(p, tv));
-  }
   // Stage 2's last step the same way: 1 iff some lane's bright key is above p + t or its
   // dark key below p - t; not_dark is 0xff in the lanes that are not dark candidates.
   static unsigned either_beyond(V bright_key, V dark_key, V p, V tv, V& not_dark) {
-    const __mmask64 dark = _mm512_cmplt_epu8_mask(dark_key, subs(p, tv));
+    const __mmask64 dark = dark_beyond(dark_key, p, tv);
     not_dark = _mm512_movm_epi8(_knot_mask64(dark));
-    return (_mm512_cmpgt_epu8_mask(bright_key, adds(p, tv)) | dark) != 0 ? 1u : 0u;
+    return (bright_beyond(bright_key, p, tv) | dark) != 0 ? 1u : 0u;
   }
   // Stage 3's strengths: p - best where sat(p - t) > best (the corners), else 0.
   static V corner_strength(V own, V p, V best) {
