@@ -378,8 +378,8 @@ TEST_F(ImageIo, BmpDecodesAndATruncatedOneIsRefused) {
   odd.replace(30, 4, le32(0xb9ffffffu));
   expect_error(write("odd.bmp", odd), "truncated BMP");
   // 28 bytes with an OS/2 header (12 bytes, 16-bit sizes) that declare 65,289 x 7,168 pixels
-  // of 8 bits (the fuzzer's case: 1.9 GB with the RGB stb made of them): shorter than the 30
-  // bytes below which the check once let stb decide.
+  // of 8 bits (the fuzzer's case: 1.4 GB of RGB from stb, 1.9 GB with our gray copy):
+  // shorter than the 30 bytes below which the check once let stb decide.
   const std::string os2("BM\0\0\0\0\x36\0\0\0\x28\x01\0\0\x0c\0\0\0\x09\xff\0\x1c\x01\0\x08\0\0\0", 28);
   expect_error(write("os2.bmp", os2), "truncated BMP");
   // RLE (1) stb refuses itself, with its own reason.
