@@ -36,6 +36,7 @@ set(FASTCORNER_CORE_SOURCES
   src/core/api_info.cpp
   src/core/c_api.cpp
   src/core/detector.cpp
+  src/core/growth.cpp
   src/core/narrow_band.cpp
   src/core/parallel_detect.cpp
   src/core/patterns.cpp
@@ -66,8 +67,10 @@ target_compile_options(fastcorner PRIVATE -Wall -Wextra)
 if(FASTCORNER_NO_EXCEPTIONS)
   target_compile_options(fastcorner PRIVATE -fno-exceptions)
   # std::thread reports a refused thread only by throwing: the pool catches it and runs
-  # with fewer threads (src/core/thread_pool.cpp).
-  set_source_files_properties(src/core/thread_pool.cpp PROPERTIES COMPILE_OPTIONS -fexceptions)
+  # with fewer threads (src/core/thread_pool.cpp). The containers that grow during a frame
+  # grow in src/core/growth.cpp, which turns std::bad_alloc into Status::out_of_memory.
+  set_source_files_properties(src/core/thread_pool.cpp src/core/growth.cpp
+                              PROPERTIES COMPILE_OPTIONS -fexceptions)
 endif()
 find_package(Threads)
 if(Threads_FOUND)

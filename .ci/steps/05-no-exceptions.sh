@@ -2,7 +2,8 @@
 # The core library is built with -fno-exceptions (FASTCORNER_NO_EXCEPTIONS, on by default),
 # and the main CI build's tests pass that way. This step proves the flag really reaches
 # every library source: it configures a throwaway tree with compile_commands.json, checks
-# that each command compiling a file of src/ or dispatch/ carries -fno-exceptions, and then
+# that each command compiling a file of src/ or dispatch/ carries -fno-exceptions (and that
+# only the two files that catch the standard library's exceptions turn them back on), then
 # compiles a `throw` with the exact command of src/core/detector.cpp, which must fail.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -15,6 +16,7 @@ root=$PWD
 # One "command" line then its "file" line per entry (CMake's layout of the file).
 checked=0
 missing=0
+catching=""
 detector_cmd=""
 while IFS=$'\t' read -r cmd file; do
   case "$file" in "$root"/src/*|"$root"/dispatch/*) ;; *) continue ;; esac
@@ -22,6 +24,15 @@ while IFS=$'\t' read -r cmd file; do
   case " $cmd " in
     *" -fno-exceptions "*) ;;
     *) echo "05-no-exceptions: no -fno-exceptions for ${file#"$root"/}"; missing=$((missing + 1)) ;;
+  esac
+  # Two files turn exceptions back on, to catch what the standard library throws (a refused
+  # thread, memory for a container) and return it as a status; no other may.
+  case " $cmd " in
+    *" -fexceptions "*)
+      case "${file#"$root"/}" in
+        src/core/thread_pool.cpp|src/core/growth.cpp) catching="$catching ${file#"$root"/}" ;;
+        *) echo "05-no-exceptions: -fexceptions for ${file#"$root"/}"; missing=$((missing + 1)) ;;
+      esac ;;
   esac
   [ "$file" = "$root/src/core/detector.cpp" ] && detector_cmd=$cmd
 done < <(awk -F'"' '/"command":/ {c = $0; sub(/^[^:]*: "/, "", c); sub(/",$/, "", c)}
@@ -40,4 +51,4 @@ if (cd "$build" && eval "$cmd") >"$probe/log" 2>&1; then
   echo "05-no-exceptions: a throw compiled with the flags of src/core/detector.cpp"; exit 1
 fi
 grep -q "exception handling disabled" "$probe/log" || { cat "$probe/log"; exit 1; }
-echo "05-no-exceptions: $checked library sources compiled with -fno-exceptions; a throw is rejected"
+echo "05-no-exceptions: $checked library sources compiled with -fno-exceptions, exceptions back on only in:$catching; a throw is rejected"

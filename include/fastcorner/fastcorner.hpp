@@ -95,7 +95,9 @@ class Detector {
   // nothing is written.
   Result detect(const ImageView& image, const Options& options, Keypoint* out,
                 std::size_t capacity) noexcept;
-  // Convenience: all keypoints into `out` (replaced). Allocates only if `out` must grow.
+  // Convenience: all keypoints into `out` (replaced). On any error, out_of_memory included,
+  // `out` is left as it was: the keypoints are listed in the detector and copied to `out`
+  // at the end. Allocates only while that list or `out` must grow.
   Result detect(const ImageView& image, const Options& options,
                 std::vector<Keypoint>& out) noexcept;
 

@@ -14,6 +14,7 @@
 
 #include "../../dispatch/registry.hpp"
 #include "detector_impl.hpp"
+#include "growth.hpp"
 #include "parallel_detect.hpp"
 #include "fastcorner/fastcorner.hpp"
 #include "patterns.hpp"
@@ -35,6 +36,8 @@ struct BufferSink {
   std::size_t capacity;
   std::size_t found = 0;
   void begin() {}
+  bool ran_out_of_memory() const { return false; }
+  void finish() {}
   std::size_t room() const { return found < capacity ? capacity - found : 0; }
   // Those past the capacity are only counted.
   void push(const Keypoint* kps, int n) {
@@ -48,17 +51,31 @@ struct BufferSink {
     found += static_cast<std::size_t>(n);
   }
 };
+// Into a vector: `staged`, then copied to the caller's `out` once the frame is done
+// (Workspace::staged), or straight into `out` when staged == out (a band of a threaded
+// frame: the detector's own list). A list that cannot grow ends the frame as out_of_memory.
 struct VectorSink {
   std::vector<Keypoint>* out;
+  std::vector<Keypoint>* staged;
   std::size_t found = 0;
-  void begin() { out->clear(); }  // only once the input is known to be valid
+  bool failed = false;
+  void begin() { staged->clear(); }
+  bool ran_out_of_memory() const { return failed; }
+  void finish() {
+    if (staged != out && !replace(*out, *staged)) failed = true;
+  }
   void push(const Keypoint* kps, int n) {
-    out->insert(out->end(), kps, kps + n);
+    if (!failed && !append(*staged, kps, static_cast<std::size_t>(n))) failed = true;
     found += static_cast<std::size_t>(n);
   }
   void push(const std::int32_t* xs, int y, const std::int32_t* scores, int n) {
-    for (int i = 0; i < n; ++i) out->push_back(Keypoint{xs[i], y, scores[i]});
-    found += static_cast<std::size_t>(n);
+    constexpr int kBatch = 64;
+    Keypoint batch[kBatch];
+    for (int i = 0; i < n; i += kBatch) {
+      const int m = std::min(kBatch, n - i);
+      for (int j = 0; j < m; ++j) batch[j] = Keypoint{xs[i + j], y, scores[i + j]};
+      push(batch, m);
+    }
   }
 };
 
@@ -276,6 +293,12 @@ Result detect_with(Workspace& ws, const ImageView& image, const Options& options
     result.message = "could not allocate the working buffers for this image size";
     return result;
   }
+  if (!sink.ran_out_of_memory()) sink.finish();
+  if (sink.ran_out_of_memory()) {
+    result.status = Status::out_of_memory;
+    result.message = "could not allocate memory for the keypoints";
+    return result;
+  }
   result.found = sink.found;
   return result;
 }
@@ -301,8 +324,9 @@ Result detect_into(Workspace& ws, const ImageView& image, const Options& options
 }
 
 Result detect_rows_vector(Workspace& ws, const ImageView& image, const Options& options,
-                          int y_begin, int y_end, std::vector<Keypoint>& out) noexcept {
-  VectorSink sink{&out};
+                          int y_begin, int y_end, std::vector<Keypoint>& out,
+                          bool out_kept_on_error) noexcept {
+  VectorSink sink{&out, out_kept_on_error ? &ws.staged : &out};
   Result r = detect_with(ws, image, options, y_begin, y_end, sink);
   r.written = r.status == Status::ok ? out.size() : 0;
   return r;
@@ -352,11 +376,8 @@ Result Detector::detect(const ImageView& image, const Options& options,
   if (threads > 1 && detail::parallel_state(*impl_) != nullptr)
     return detail::detect_parallel(*impl_->parallel, impl_->workspace, image, options, threads,
                                    nullptr, 0, &out);
-  detail::VectorSink sink{&out};
-  Result r = detail::detect_with(impl_->workspace, image, options, 0,
-                                 image.height > 0 ? image.height : 0, sink);
-  r.written = r.status == Status::ok ? out.size() : 0;
-  return r;
+  return detail::detect_rows_vector(impl_->workspace, image, options, 0,
+                                    image.height > 0 ? image.height : 0, out, true);
 }
 
 Result Detector::detect_rows(const ImageView& image, const Options& options, int y_begin,

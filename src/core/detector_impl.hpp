@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "fastcorner/fastcorner.hpp"
 
@@ -22,6 +23,10 @@ struct Workspace {
   // The default rule's survivors of one batch of steps (StepBatch::kMostSurvivors, with the
   // marks): 24 KiB that would otherwise sit on the stack of every thread that detects.
   std::unique_ptr<Keypoint[]> survivors;
+  // The keypoints of a frame that goes to the caller's vector, gathered here and copied
+  // there only when the whole frame succeeded, so that on an error (memory that could not
+  // be had) the caller's vector is as it was.
+  std::vector<Keypoint> staged;
   bool reserve(std::size_t strength_cells, std::size_t sad_cells, std::size_t mark_words) noexcept;
 };
 

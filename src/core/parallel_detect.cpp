@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "../../dispatch/registry.hpp"
+#include "growth.hpp"
 #include "validate.hpp"
 
 namespace fastcorner {
@@ -50,11 +51,11 @@ int plan_bands(int height, int participants, std::vector<int>& bounds) {
   bounds.clear();
   int y = 0;
   do {
-    bounds.push_back(y);
+    if (!append(bounds, y)) return 0;
     const int share = (height - y) / (kGuidedShare * participants);
     y += std::min(height - y, std::max(share, kMinBandRows));
   } while (y < height);
-  bounds.push_back(height);
+  if (!append(bounds, height)) return 0;
   return static_cast<int>(bounds.size()) - 1;
 }
 
@@ -67,11 +68,9 @@ void run_bands(void* context, int participant) {
   for (;;) {
     const int band = job.next_band.fetch_add(1, std::memory_order_relaxed);
     if (band >= job.bands) return;
-    std::vector<Keypoint>& points = job.state->band_points[band];
-    points.clear();
     job.state->band_results[band] =
         detect_rows_vector(ws, *job.image, *job.options, job.state->band_bounds[band],
-                           job.state->band_bounds[band + 1], points);
+                           job.state->band_bounds[band + 1], job.state->band_points[band], false);
   }
 }
 
@@ -133,11 +132,12 @@ Result detect_parallel(ParallelState& state, Workspace& caller_workspace,
   // If the system refuses some threads, run with those it gave (same output).
   participants = std::min(participants, 1 + state.pool.ensure_helpers(participants - 1));
   const int bands = plan_bands(image.height, participants, state.band_bounds);
-  if (static_cast<int>(state.helper_workspaces.size()) < participants - 1)
-    state.helper_workspaces.resize(participants - 1);
-  if (static_cast<int>(state.band_points.size()) < bands) {
-    state.band_points.resize(bands);
-    state.band_results.resize(bands);
+  if (bands == 0 || !grow_to(state.helper_workspaces, static_cast<std::size_t>(participants - 1)) ||
+      !grow_to(state.band_points, static_cast<std::size_t>(bands)) ||
+      !grow_to(state.band_results, static_cast<std::size_t>(bands))) {
+    result.status = Status::out_of_memory;
+    result.message = "could not allocate the bands of a threaded frame";
+    return result;
   }
 
   FrameJob job{&state, &caller_workspace, &image, &options, bands};
@@ -156,11 +156,15 @@ Result detect_parallel(ParallelState& state, Workspace& caller_workspace,
   }
 
   if (out_vector != nullptr) {
+    // room for all of them first: if there is none, the caller's vector is as it was
+    if (!reserve(*out_vector, found)) {
+      result.status = Status::out_of_memory;
+      result.message = "could not allocate memory for the keypoints";
+      return result;
+    }
     out_vector->clear();
-    out_vector->reserve(found);
-    for (int b = 0; b < bands; ++b)
-      out_vector->insert(out_vector->end(), state.band_points[b].begin(),
-                         state.band_points[b].end());
+    for (int b = 0; b < bands; ++b)  // within the capacity: allocates nothing
+      out_vector->insert(out_vector->end(), state.band_points[b].begin(), state.band_points[b].end());
     result.found = result.written = found;
     return result;
   }

@@ -45,9 +45,12 @@ int plan_bands(int height, int participants, std::vector<int>& bounds);
 void set_min_pixels_per_thread(long long pixels) noexcept;
 
 // Defined in detector.cpp: the keypoints of detect() whose row lies in [y_begin, y_end),
-// replacing `out` (validated like detect(); on error `out` is left untouched).
+// replacing `out` (validated like detect()). On an error `out` is left untouched if
+// out_kept_on_error (the keypoints are then gathered in ws and copied), else it holds
+// whatever part of the keypoints was listed (a band's own list).
 Result detect_rows_vector(Workspace& ws, const ImageView& image, const Options& options,
-                          int y_begin, int y_end, std::vector<Keypoint>& out) noexcept;
+                          int y_begin, int y_end, std::vector<Keypoint>& out,
+                          bool out_kept_on_error) noexcept;
 
 // detect() over `participants` threads (from plan_participants, > 1). Writes either the
 // first `capacity` keypoints to `out` (out_vector == nullptr) or all of them to

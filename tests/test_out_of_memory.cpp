@@ -1,0 +1,162 @@
+// Memory that cannot be had during a frame: Status::out_of_memory with a message, never an
+// abort (the API is noexcept and the library is built without exceptions; what grows
+// during a frame grows through src/core/growth.cpp), and nothing of the caller's changed.
+// This binary replaces the global operator new so that a test can make every allocation
+// above a size fail while it calls the detector.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <new>
+#include <vector>
+
+#include "fastcorner/fastcorner.hpp"
+#include "src/core/parallel_detect.hpp"  // set_min_pixels_per_thread
+
+namespace {
+std::atomic<std::size_t> g_limit{0};  // 0: none; else allocations above it fail
+bool refused(std::size_t size) {
+  const std::size_t limit = g_limit.load(std::memory_order_relaxed);
+  return limit != 0 && size > limit;
+}
+}  // namespace
+void* operator new(std::size_t size) {
+  if (!refused(size))
+    if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
+  return refused(size) ? nullptr : std::malloc(size == 0 ? 1 : size);
+}
+void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept {
+  return operator new(size, tag);
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace {
+
+using fastcorner::Keypoint;
+using fastcorner::Status;
+
+// Allocations above `bytes` fail while it lives.
+struct MemoryLimit {
+  explicit MemoryLimit(std::size_t bytes) { g_limit.store(bytes); }
+  ~MemoryLimit() { g_limit.store(0); }
+};
+constexpr std::size_t kLimit = 64 * 1024;
+
+// Noise: tens of thousands of corners without NMS, so a list of them needs far more than
+// kLimit; or a flat frame of the same size, which has none.
+std::vector<std::uint8_t> frame(int width, int height, bool noise) {
+  std::vector<std::uint8_t> pixels(static_cast<std::size_t>(width) * height, 128);
+  std::uint32_t s = 1;
+  if (noise)
+    for (auto& p : pixels) p = static_cast<std::uint8_t>((s = s * 1103515245u + 12345u) >> 24);
+  return pixels;
+}
+
+const std::vector<Keypoint> kBefore{{1, 2, 3}, {4, 5, 6}, {7, 8, 9}};
+
+bool same(const std::vector<Keypoint>& a, const std::vector<Keypoint>& b) {
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(Keypoint)) == 0);
+}
+
+fastcorner::Options no_nms(int threads) {
+  fastcorner::Options o;
+  o.nms = fastcorner::Nms::none;
+  o.threads = threads;
+  return o;
+}
+
+class OutOfMemory : public ::testing::TestWithParam<int> {  // the thread count
+ protected:
+  void SetUp() override { fastcorner::detail::set_min_pixels_per_thread(0); }
+  void TearDown() override { fastcorner::detail::set_min_pixels_per_thread(-1); }
+};
+
+// The detector's working buffers cannot be had (a frame wider than the limit allows for a
+// strip of strengths): the vector and the buffer keep what they held.
+TEST_P(OutOfMemory, WorkspaceRefusedLeavesTheOutputAsItWas) {
+  const int w = 8192, h = 64;
+  const auto pixels = frame(w, h, true);
+  const fastcorner::ImageView view{pixels.data(), w, h, w};
+  fastcorner::Detector detector;
+  std::vector<Keypoint> out = kBefore;
+  std::vector<Keypoint> buffer(100, Keypoint{-1, -1, -1});
+  fastcorner::Result to_vector, to_buffer;
+  {
+    MemoryLimit limit(kLimit);
+    to_vector = detector.detect(view, no_nms(GetParam()), out);
+    to_buffer = detector.detect(view, no_nms(GetParam()), buffer.data(), buffer.size());
+  }
+  EXPECT_EQ(to_vector.status, Status::out_of_memory);
+  EXPECT_STRNE(to_vector.message, "");
+  EXPECT_EQ(to_vector.written, 0u);
+  EXPECT_TRUE(same(out, kBefore));
+  EXPECT_EQ(to_buffer.status, Status::out_of_memory);
+  EXPECT_EQ(to_buffer.written, 0u);
+  for (const Keypoint& k : buffer) ASSERT_EQ(k.x, -1);
+}
+
+// The working buffers exist (a flat frame of the same size ran first), but the list of
+// keypoints cannot grow: out_of_memory, the caller's vector as it was; and once memory is
+// there again the same detector gives what a fresh one gives.
+TEST_P(OutOfMemory, KeypointListRefusedLeavesTheVectorAsItWas) {
+  const int w = 1024, h = 512;
+  const auto flat = frame(w, h, false), noise = frame(w, h, true);
+  const fastcorner::ImageView flat_view{flat.data(), w, h, w}, noise_view{noise.data(), w, h, w};
+  const fastcorner::Options options = no_nms(GetParam());
+  fastcorner::Detector detector;
+  std::vector<Keypoint> out;
+  ASSERT_TRUE(detector.detect(flat_view, options, out).ok());
+  out = kBefore;
+  fastcorner::Result r;
+  {
+    MemoryLimit limit(kLimit);
+    r = detector.detect(noise_view, options, out);
+  }
+  EXPECT_EQ(r.status, Status::out_of_memory);
+  EXPECT_STRNE(r.message, "");
+  EXPECT_TRUE(same(out, kBefore));
+
+  fastcorner::Detector fresh;
+  std::vector<Keypoint> expected;
+  ASSERT_TRUE(fresh.detect(noise_view, options, expected).ok());
+  ASSERT_GT(expected.size() * sizeof(Keypoint), kLimit);  // the case is what it says
+  ASSERT_TRUE(detector.detect(noise_view, options, out).ok());
+  EXPECT_TRUE(same(out, expected));
+}
+
+// Everything the detector keeps has grown (the same frame ran first), but the caller's own
+// vector cannot hold the keypoints: out_of_memory, the vector as it was.
+TEST_P(OutOfMemory, CallersVectorRefusedLeavesItAsItWas) {
+  const int w = 1024, h = 512;
+  const auto noise = frame(w, h, true);
+  const fastcorner::ImageView view{noise.data(), w, h, w};
+  const fastcorner::Options options = no_nms(GetParam());
+  fastcorner::Detector detector;
+  std::vector<Keypoint> warm;
+  ASSERT_TRUE(detector.detect(view, options, warm).ok());
+  std::vector<Keypoint> out = kBefore;
+  fastcorner::Result r;
+  {
+    MemoryLimit limit(kLimit);
+    r = detector.detect(view, options, out);
+  }
+  EXPECT_EQ(r.status, Status::out_of_memory);
+  EXPECT_TRUE(same(out, kBefore));
+}
+
+INSTANTIATE_TEST_SUITE_P(Threads, OutOfMemory, ::testing::Values(1, 2, 4),
+                         [](const ::testing::TestParamInfo<int>& info) {
+                           return "threads" + std::to_string(info.param);
+                         });
+
+}  // namespace
