@@ -270,13 +270,20 @@ const char* format_name(Format f) {
 //   as a 256-megapixel image (10 s, 1.1 GB, four million keypoints of garbage). Every 8x8
 //   block of the luma (or only) component takes at least one bit of Huffman-coded data (its
 //   DC code, in the first scan that holds it; stb reads no arithmetic coding), so a frame
-//   of more blocks than 8 per byte of the file cannot be in it.
+//   of more blocks than 8 per byte of the scans' entropy-coded data cannot be in it. Only
+//   those bytes count: not the segments' (an APP or COM segment may be any size), nor what
+//   follows the end-of-image marker (a file padded with zeros let the 16000x16000 frame
+//   through while the bound was 8 blocks per byte of the file).
 bool jpeg_segments_fit(const std::uint8_t* b, std::size_t size, std::string& error) {
   auto at = [b, size](std::size_t i) -> unsigned { return i < size ? b[i] : 0u; };  // stb reads 0 past the end
   auto be16 = [&at](std::size_t i) -> std::size_t { return at(i) << 8 | at(i + 1); };
-  std::size_t i = 2;  // after SOI
+  std::uint64_t most_blocks = 0, width = 0, height = 0;  // the largest frame declared
+  std::uint64_t coded = 0;  // entropy-coded bytes (a stuffed FF 00 is one)
+  bool in_scan = false;     // after an SOS segment, until the next marker but RST
+  std::size_t i = 2;        // after SOI
   while (i + 1 < size) {
     if (b[i] != 0xff) {
+      coded += in_scan;
       ++i;
       continue;
     }
@@ -286,19 +293,17 @@ bool jpeg_segments_fit(const std::uint8_t* b, std::size_t size, std::string& err
       continue;
     }
     if (m == 0x00 || m == 0x01 || (m >= 0xd0 && m <= 0xd7)) {  // no length
+      coded += in_scan && m == 0x00;
       i += 2;
       continue;
     }
     if (m == 0xd9) break;  // EOI
+    in_scan = m == 0xda;   // SOS: its coded data follows its header
     const std::size_t length = be16(i + 2);
     if (m == 0xc0 || m == 0xc1 || m == 0xc2) {  // SOF: precision, height, width
-      const std::uint64_t height = be16(i + 5), width = be16(i + 7);
-      const std::uint64_t blocks = (width + 7) / 8 * ((height + 7) / 8);
-      if (blocks > 8 * static_cast<std::uint64_t>(size)) {
-        error = "corrupt JPEG (its frame of " + to_text(width) + "x" + to_text(height) +
-                " pixels needs more data than its " + to_text(size) + " bytes hold)";
-        return false;
-      }
+      const std::uint64_t h = be16(i + 5), w = be16(i + 7);
+      const std::uint64_t blocks = (w + 7) / 8 * ((h + 7) / 8);
+      if (blocks > most_blocks) most_blocks = blocks, width = w, height = h;
     }
     if (m == 0xc4) {  // DHT: tables of 1 + 16 + n bytes while the segment lasts
       for (std::size_t t = i + 4; t < i + 2 + length;) {
@@ -313,6 +318,11 @@ bool jpeg_segments_fit(const std::uint8_t* b, std::size_t size, std::string& err
     }
     if (length < 2) break;  // stb stops there too
     i += 2 + length;
+  }
+  if (most_blocks > 8 * coded) {
+    error = "corrupt JPEG (its frame of " + to_text(width) + "x" + to_text(height) +
+            " pixels needs more data than the " + to_text(coded) + " bytes of its scans hold)";
+    return false;
   }
   return true;
 }

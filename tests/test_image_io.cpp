@@ -303,8 +303,8 @@ TEST_F(ImageIo, JpegHuffmanTableOfMoreThan256CodesIsRefused) {
 
 TEST_F(ImageIo, JpegFrameLargerThanItsDataCanHoldIsRefused) {
   // The decoder fuzzer's 12x9 seed, as it is and with its frame header (SOF0) declaring
-  // 4000x4000 pixels: 250,000 blocks, which its 737 bytes cannot code. stb 2.27 decoded
-  // such files, reading zeros past the data (a 16000x16000 one for 10 s).
+  // 4000x4000 pixels: 250,000 blocks, which the 125 bytes of its scan cannot code. stb 2.27
+  // decoded such files, reading zeros past the data (a 16000x16000 one for 10 s).
   std::string jpeg = read_file(std::string(FASTCORNER_DATA_DIR) + "/../tests/fuzz/decode_corpus/gray.jpg");
   ASSERT_EQ(jpeg.size(), 737u);
   GrayImage image;
@@ -316,17 +316,26 @@ TEST_F(ImageIo, JpegFrameLargerThanItsDataCanHoldIsRefused) {
   ASSERT_NE(sof, std::string::npos);
   ASSERT_EQ(static_cast<unsigned char>(jpeg[sof + 5]), 0u);  // height 9
   ASSERT_EQ(static_cast<unsigned char>(jpeg[sof + 6]), 9u);
-  jpeg[sof + 5] = '\x0f', jpeg[sof + 6] = '\xa0';  // 4000
-  jpeg[sof + 7] = '\x0f', jpeg[sof + 8] = '\xa0';
-  expect_error(write("big.jpg", jpeg), "frame of 4000x4000 pixels needs more data than its 737 bytes");
-  // 8 blocks per byte of the file is the most that is let through: 5,896 blocks here
-  // (a frame of 536x704 = 67 x 88 blocks, stb's to judge).
-  jpeg[sof + 5] = '\x02', jpeg[sof + 6] = '\xc0';  // height 704
-  jpeg[sof + 7] = '\x02', jpeg[sof + 8] = '\x18';  // width 536
+  auto set_frame = [&](int width, int height) {
+    jpeg[sof + 5] = static_cast<char>(height >> 8), jpeg[sof + 6] = static_cast<char>(height & 0xff);
+    jpeg[sof + 7] = static_cast<char>(width >> 8), jpeg[sof + 8] = static_cast<char>(width & 0xff);
+  };
+  set_frame(4000, 4000);
+  expect_error(write("big.jpg", jpeg), "frame of 4000x4000 pixels needs more data than the 125 bytes of its scans");
+  // Bytes that are not coded data do not count: zeros after the end-of-image marker (until
+  // the twenty-fourth session the bound was 8 blocks per byte of the file, and 500,000 of
+  // them let a 16000x16000 frame through), or a comment segment of 64 KB.
+  expect_error(write("padded.jpg", jpeg + std::string(500000, '\0')), "needs more data than the 125 bytes");
+  std::string comment = "\xff\xfe\xff\xff" + std::string(0xffff - 2, '\0');
+  expect_error(write("commented.jpg", jpeg.substr(0, 2) + comment + jpeg.substr(2)),
+               "needs more data than the 125 bytes");
+  // 8 blocks per coded byte is the most that is let through: 1,000 blocks here (a frame of
+  // 320x200 = 40 x 25 blocks, stb's to judge).
+  set_frame(320, 200);
   GrayImage judged;
   if (!fastcorner::io::load_gray(write("edge.jpg", jpeg), judged, error))
     EXPECT_EQ(error.find("needs more data"), std::string::npos) << error;
-  jpeg[sof + 5] = '\x02', jpeg[sof + 6] = '\xc8';  // height 712: 67 x 89 blocks, one row more
+  set_frame(320, 201);  // 40 x 26 blocks, one row more
   expect_error(write("over.jpg", jpeg), "needs more data");
 }
 
