@@ -27,6 +27,10 @@ if(FASTCORNER_X86)
   fastcorner_add_kernel(NAME xsimd_avx512 FLAGS -mavx512f -mavx512cd -mavx512dq -mavx512bw
                         SOURCES classify_avx512.cpp)
   set(xsimd_kernels xsimd_sse2 xsimd_avx2 xsimd_avx512)
+  # Without optimisation GCC 12 defines some AVX-512 intrinsics as macros that cast their
+  # arguments, and xsimd 8.1's AVX-512BW select passes them batches: a Debug build failed
+  # ("invalid cast ... to '__v64qi'"). That one file is optimised a little in Debug.
+  target_compile_options(fastcorner_kernel_xsimd_avx512 PRIVATE $<$<CONFIG:Debug>:-O1>)
 elseif(FASTCORNER_ARM)
   set(neon_flags "")
   if(NOT CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64)$")
