@@ -107,6 +107,25 @@ TEST_P(ValidationTest, SizesWhoseProductOverflows) {
   }
 }
 
+// Fewer rows than a circle needs: nothing is tested, so any stride is valid (only
+// (height - 1) * stride + width must be addressable). The ring's offsets, radius * stride,
+// were computed before that early return and overflowed (UBSan, under CI's sanitizer build).
+TEST_P(ValidationTest, HugeStrideOfAFrameTooShortForTheCircle) {
+  const std::ptrdiff_t max = std::numeric_limits<std::ptrdiff_t>::max();
+  for (int p = 0; p < 6; ++p) {
+    Options o = opts();
+    o.pattern = static_cast<Pattern>(p);
+    for (int h = 1; h < 2 * fastcorner::pattern_radius(o.pattern) + 1; ++h) {
+      const fastcorner::ImageView view{noise.pixels, 32, h, h == 1 ? max : max / h};
+      fastcorner::Detector detector;
+      std::vector<Keypoint> out;
+      const Result r = detector.detect(view, o, out);
+      EXPECT_EQ(r.status, Status::ok) << "pattern " << p << ", " << h << " rows: " << r.message;
+      EXPECT_TRUE(out.empty());
+    }
+  }
+}
+
 TEST_P(ValidationTest, UnknownPattern) {
   for (int p : {-1, 6, 7, 1000}) {
     Options o = opts();

@@ -134,10 +134,12 @@ bool Workspace::reserve(std::size_t strength_cells, std::size_t sad_cells,
 template <class Sink>
 Status run_rows(Workspace& ws, const KernelEntry& kernel, const ImageView& image,
                 const Options& options, int y_begin, int y_end, Sink& sink) noexcept {
+  const int r = pattern_radius(options.pattern), w = image.width, h = image.height;
+  if (w < 2 * r + 1 || h < 2 * r + 1) return Status::ok;  // no tested pixel
+  // (only now: with fewer than 2r + 1 rows, validation lets any stride through, and the
+  // ring's offsets r * stride could overflow)
   BandJob job;
   set_job_geometry(options.pattern, image.stride, job);
-  const int r = job.radius, w = image.width, h = image.height;
-  if (w < 2 * r + 1 || h < 2 * r + 1) return Status::ok;  // no tested pixel
   const bool inclusive = options.comparison == Comparison::inclusive;
   job.image = image.data;
   job.stride = image.stride;

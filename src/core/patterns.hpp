@@ -21,7 +21,8 @@ struct PatternShape {
 bool valid_pattern(Pattern p) noexcept;
 const PatternShape& pattern_shape(Pattern p) noexcept;  // p must be valid
 
-// Fills the geometry fields of a job (ring offsets for `stride`).
+// Fills the geometry fields of a job (ring offsets for `stride`: radius * stride must fit,
+// as it does for an image of at least 2 radius + 1 rows that passed validation).
 void set_job_geometry(Pattern p, std::ptrdiff_t stride, BandJob& job) noexcept;
 
 }  // namespace detail
