@@ -59,7 +59,15 @@ struct FileBytes {
   std::size_t size = 0;
 };
 
-bool read_whole_file(const std::string& path, FileBytes& file, std::string& error) {
+// Whether a file that starts with these bytes (all of it, if shorter) is of a format this
+// reader decodes (defined with the formats, below).
+bool decodable_start(const std::uint8_t* bytes, std::size_t size);
+
+// The file's bytes; or, when its first 16 bytes are not the start of a format this reader
+// decodes, only those, from which decode_gray() then says what the file is not. So neither
+// /dev/zero nor gigabytes of something else are read whole before the format is known (both
+// were, up to the 8 GiB limit: found by a review session).
+bool read_image_file(const std::string& path, FileBytes& file, std::string& error) {
   struct stat info;
   if (::stat(path.c_str(), &info) != 0) {
     error = errno_reason(errno);
@@ -74,20 +82,45 @@ bool read_whole_file(const std::string& path, FileBytes& file, std::string& erro
     error = errno_reason(errno);
     return false;
   }
+  auto fail = [&](int err) {
+    ::close(fd);
+    error = errno_reason(err);
+    return false;
+  };
+  constexpr std::size_t kStartBytes = 16;
+  std::uint8_t start[kStartBytes];
+  std::size_t size = 0;
+  while (size < kStartBytes) {
+    const ssize_t n = ::read(fd, start + size, kStartBytes - size);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return fail(errno);
+    if (n == 0) break;
+    size += static_cast<std::size_t>(n);
+  }
+  if (size == 0) {
+    ::close(fd);
+    error = "empty file";
+    return false;
+  }
+  const bool whole = decodable_start(start, size);
   // Regular files are read in one allocation of their size; pipes and devices grow a buffer.
   // 8 GiB, far above kMaxPixels; on 32-bit targets a quarter of the address space, so that
   // neither the size cast below nor the doubling of a pipe's buffer can wrap.
   constexpr std::uint64_t kMaxFileBytes =
       (std::uint64_t{1} << 33) < SIZE_MAX / 4 ? (std::uint64_t{1} << 33) : SIZE_MAX / 4;
-  if (S_ISREG(info.st_mode) && static_cast<std::uint64_t>(info.st_size) > kMaxFileBytes) {
+  if (whole && S_ISREG(info.st_mode) && static_cast<std::uint64_t>(info.st_size) > kMaxFileBytes) {
     ::close(fd);
     error = "file too large to read";
     return false;
   }
-  std::size_t capacity = S_ISREG(info.st_mode) ? static_cast<std::size_t>(info.st_size) : 65536;
+  std::size_t capacity = size;
+  if (whole) {
+    capacity = S_ISREG(info.st_mode) ? static_cast<std::size_t>(info.st_size) : 65536;
+    if (capacity < size) capacity = size;  // a file that grew since stat()
+  }
   std::unique_ptr<std::uint8_t[]> data(new (std::nothrow) std::uint8_t[capacity + 1]);
-  std::size_t size = 0;
-  for (;;) {
+  if (data) std::memcpy(data.get(), start, size);
+  while (whole) {
     if (!data) {
       ::close(fd);
       error = "out of memory reading the file";
@@ -106,20 +139,15 @@ bool read_whole_file(const std::string& path, FileBytes& file, std::string& erro
       capacity *= 2;
       continue;
     }
-    ssize_t n = ::read(fd, data.get() + size, capacity - size);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      int err = errno;
-      ::close(fd);
-      error = errno_reason(err);
-      return false;
-    }
+    const ssize_t n = ::read(fd, data.get() + size, capacity - size);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return fail(errno);
     if (n == 0) break;
     size += static_cast<std::size_t>(n);
   }
   ::close(fd);
-  if (size == 0) {
-    error = "empty file";
+  if (!data) {
+    error = "out of memory reading the file";
     return false;
   }
   file.data = std::move(data);
@@ -247,6 +275,11 @@ Format sniff(const std::uint8_t* b, std::size_t size) {
   if (size >= 3 && b[0] == 0xff && b[1] == 0xd8 && b[2] == 0xff) return Format::jpeg;
   if (size >= 2 && b[0] == 'B' && b[1] == 'M') return Format::bmp;
   return Format::unknown;
+}
+
+bool decodable_start(const std::uint8_t* bytes, std::size_t size) {
+  const Format f = sniff(bytes, size);
+  return f != Format::ascii_pgm && f != Format::other_netpbm && f != Format::unknown;
 }
 
 const char* format_name(Format f) {
@@ -539,7 +572,7 @@ bool decode_gray(const std::uint8_t* bytes, std::size_t size, GrayImage& out,
 
 bool load_gray(const std::string& path, GrayImage& out, std::string& error) noexcept {
   FileBytes file;
-  if (!read_whole_file(path, file, error)) return false;
+  if (!read_image_file(path, file, error)) return false;
   return decode_gray(file.data.get(), file.size, out, error);
 }
 

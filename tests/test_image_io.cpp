@@ -164,6 +164,23 @@ TEST_F(ImageIo, WrongMagic) {
   expect_error(write("gif.gif", "GIF89a\x01\x00\x01\x00"), "wrong magic");
 }
 
+// A file that does not start as an image is refused from its first bytes, not read whole
+// first: a device that never ends, and a (sparse) file of 9 GiB, which was "too large to
+// read" before its magic bytes were looked at, and a 1 GiB one, which was read whole.
+TEST_F(ImageIo, NonImageIsRefusedFromItsFirstBytes) {
+  if (access("/dev/zero", R_OK) == 0) expect_error("/dev/zero", "wrong magic");
+  if (sizeof(off_t) < 8) return;  // (32-bit file offsets: no such files)
+  for (const long long gib : {1LL, 9LL}) {
+    const std::string name = write("huge.bin", "not an image");
+    ASSERT_EQ(truncate(name.c_str(), gib << 30), 0);
+    expect_error(name, "wrong magic");
+  }
+  // An image's start is read whole as before: its own checks decide.
+  const std::string pgm = write("huge.pgm", "P5 4 4 255\n");
+  ASSERT_EQ(truncate(pgm.c_str(), 9LL << 30), 0);
+  expect_error(pgm, "too large to read");
+}
+
 TEST_F(ImageIo, FileSystemErrors) {
   expect_error(path("does_not_exist.pgm"), "file not found");
   expect_error(dir_, "is a directory");
