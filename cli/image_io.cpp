@@ -435,6 +435,21 @@ bool decode_with_stb(const std::uint8_t* bytes, std::size_t size, Format format,
   if (format == Format::png && size >= 24 && std::memcmp(bytes + 12, "IHDR", 4) == 0) {
     const std::uint64_t w = read_be32(bytes, 16), h = read_be32(bytes, 20);
     if (w != 0 && h != 0 && !size_is_acceptable(w, h, "PNG", error)) return false;
+    // stb_image 2.27 sizes its buffers in int: the decoded samples (16-bit ones before it
+    // reduces them; a palette expanded to RGBA) and each row's filter byte must fit, or its
+    // length wraps and the failed allocation's message is another format's ("no SOI"): a
+    // 16 x 16,776,998 16-bit RGBA PNG, 2 GiB of samples, from the fuzzer.
+    if (size >= 26 && w != 0 && h != 0) {
+      const unsigned depth = bytes[24], colour = bytes[25];
+      const std::uint64_t channels = colour == 2 ? 3 : colour == 3 || colour == 6 ? 4 : colour == 4 ? 2 : 1;
+      const std::uint64_t samples = w * h * channels * (depth == 16 ? 2 : 1) + h;
+      if (samples > 0x7fffffff) {
+        error = "PNG dimensions are too large for the decoder (" + to_text(w) + "x" + to_text(h) +
+                " pixels of " + to_text(channels) + " channels at " + to_text(depth) +
+                " bits: more than 2 GiB of samples)";
+        return false;
+      }
+    }
   }
   int width = 0, height = 0, channels = 0;
   std::string reason;
@@ -649,6 +664,10 @@ bool write_pgm(const std::string& path, const ImageView& image, std::string& err
     std::memcpy(file.get() + header_size + static_cast<std::size_t>(y) * image.width,
                 image.data + y * image.stride, static_cast<std::size_t>(image.width));
   return write_file_atomic(path, file.get(), total, error);
+}
+
+bool png_writable(int width, int height, int channels, std::string& error) noexcept {
+  return stb::png_encodable(width, height, channels, error);
 }
 
 bool write_png_gray(const std::string& path, const ImageView& image, std::string& error) noexcept {

@@ -55,6 +55,9 @@ bool decode_gray(const std::uint8_t* bytes, std::size_t size, GrayImage& out,
 bool write_pgm(const std::string& path, const ImageView& image, std::string& error) noexcept;
 // Writes a gray PNG of the view's pixels.
 bool write_png_gray(const std::string& path, const ImageView& image, std::string& error) noexcept;
+// Whether write_png_rgb (channels 3) or write_png_gray (1) can write an image of this size,
+// else why not: to be asked before the pixels are made.
+bool png_writable(int width, int height, int channels, std::string& error) noexcept;
 // Writes an RGB PNG; `rgb` holds width * height * 3 bytes, rows tightly packed.
 bool write_png_rgb(const std::string& path, const std::uint8_t* rgb, int width, int height,
                    std::string& error) noexcept;

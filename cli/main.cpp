@@ -78,6 +78,8 @@ int run_detect(DetectArguments& a) {
   io::GrayImage image;
   std::string error;
   if (!io::load_gray(a.image_path, image, error)) return fail(a.image_path, error);
+  if (!a.overlay_path.empty() && !io::png_writable(image.width, image.height, 3, error))
+    return fail(a.overlay_path, error);  // before the detection and the drawing
 
   Detector detector;
   std::vector<Keypoint> keypoints;

@@ -213,6 +213,16 @@ TEST_F(ImageIo, TruncatedAndCorruptPng) {
 
 TEST_F(ImageIo, HugePngHeaderIsRejectedBeforeDecoding) {
   expect_error(write("huge.png", png_header_only(100000, 100000)), "too large");
+  // Within the 2^30 pixels, but not within stb's int-sized buffers: 16 x 16,776,998 pixels of
+  // 16-bit RGBA are 2 GiB of samples (stb's length wrapped, and it blamed the file's "SOI").
+  std::string rgba16 = png_header_only(16, 16776998);
+  rgba16[24] = '\x10', rgba16[25] = '\x06';
+  expect_error(write("rgba16.png", rgba16), "too large for the decoder");
+  // The same pixels in 8-bit gray are 256 MiB: stb's to decode (here it finds no data).
+  GrayImage image;
+  std::string error;
+  EXPECT_FALSE(fastcorner::io::load_gray(write("gray8.png", png_header_only(16, 16776998)), image, error));
+  EXPECT_EQ(error.find("too large"), std::string::npos) << error;
 }
 
 TEST(GrayFromRgb, Bt601IntegerFormula) {
@@ -245,6 +255,25 @@ TEST_F(ImageIo, ColourPngAndPpmAreConvertedWithBt601) {
     EXPECT_EQ(image.data()[2], 29) << name;
     EXPECT_EQ(image.data()[3], 124) << name;
   }
+}
+
+// stb_image_write sizes its buffers in int: more than 1 GiB of rows is refused before the
+// pixels are read (a 27000x27000 overlay overflowed them, then failed after 10 s), and no
+// file is made. (The pixels given are a few bytes: the encoder must not touch them.)
+TEST_F(ImageIo, PngTooLargeForTheEncoderIsRefusedBeforeEncoding) {
+  const std::uint8_t few[16] = {};
+  std::string error;
+  EXPECT_FALSE(fastcorner::io::write_png_rgb(path("overlay.png"), few, 27000, 27000, error));
+  EXPECT_NE(error.find("too large for the PNG encoder"), std::string::npos) << error;
+  const fastcorner::ImageView gray{few, 40000, 30000, 40000};
+  EXPECT_FALSE(fastcorner::io::write_png_gray(path("gray.png"), gray, error));
+  EXPECT_NE(error.find("too large for the PNG encoder"), std::string::npos) << error;
+  EXPECT_TRUE(list_directory(dir_).empty());
+  // what the program asks before it detects and draws an overlay
+  EXPECT_FALSE(fastcorner::io::png_writable(27000, 27000, 3, error));
+  EXPECT_NE(error.find("too large for the PNG encoder"), std::string::npos) << error;
+  EXPECT_TRUE(fastcorner::io::png_writable(18900, 18900, 3, error)) << error;
+  EXPECT_FALSE(fastcorner::io::png_writable(18930, 18930, 3, error));
 }
 
 TEST_F(ImageIo, PgmAndGrayPngRoundTripFromAStridedView) {
