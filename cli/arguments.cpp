@@ -5,6 +5,7 @@
 #include "arguments.hpp"
 
 #include <cerrno>
+#include <climits>
 #include <cstdlib>
 #include <cstring>
 
@@ -113,7 +114,7 @@ bool parse_detect(int argc, char** argv, int first, DetectArguments& d, std::str
         return bad_value(flag, value, "9_16, 10_16, 11_16, 12_16, 7_12 or 5_8", error);
     } else if (flag == "--threshold") {
       // Any integer in int range is passed on: the library judges the range.
-      if (!parse_int(value, -1000000, 1000000, o.threshold))
+      if (!parse_int(value, INT_MIN, INT_MAX, o.threshold))
         return bad_value(flag, value, "an integer, 0..255", error);
     } else if (flag == "--comparison") {
       if (!parse_choice<Comparison>(value, comparison_name, 2, o.comparison))
@@ -129,7 +130,7 @@ bool parse_detect(int argc, char** argv, int first, DetectArguments& d, std::str
       d.kernel = value;
     } else if (flag == "--threads") {
       if (!parse_int(value, 0, 4096, o.threads))
-        return bad_value(flag, value, "an integer >= 0, 0 = every core", error);
+        return bad_value(flag, value, "an integer 0..4096, 0 = one per core", error);
     } else if (flag == "--format") {
       if (!parse_choice<OutputFormat>(value, format_name, 2, d.format))
         return bad_value(flag, value, "csv or json", error);

@@ -186,8 +186,10 @@ struct HeaderReader {
     return false;
   }
 
-  // Reads the next decimal field, after its separators.
-  bool read_field(const char* name, std::uint64_t& value, std::string& error) {
+  // Reads the next decimal field, after its separators. A number of more than 13 digits
+  // saturates (far above every limit, instead of overflowing); `written` then holds its
+  // digits as the file has them (the first 20 and "..."), for the messages.
+  bool read_field(const char* name, std::uint64_t& value, std::string& written, std::string& error) {
     bool separated = false;
     if (!skip_separators(separated)) {
       error = std::string("truncated ") + kind + " header (the " + name + " is missing)";
@@ -198,11 +200,15 @@ struct HeaderReader {
       return false;
     }
     value = 0;
+    const std::size_t first = pos;
     while (pos < size && bytes[pos] >= '0' && bytes[pos] <= '9') {
-      // Saturate far above every limit instead of overflowing.
       if (value < (std::uint64_t{1} << 40)) value = value * 10 + (bytes[pos] - '0');
       ++pos;
     }
+    written = value < (std::uint64_t{1} << 40)
+                  ? to_text(value)
+                  : std::string(reinterpret_cast<const char*>(bytes + first), pos - first < 20 ? pos - first : 20) +
+                        (pos - first > 20 ? "..." : "");
     if (pos == size) {
       error = std::string("truncated ") + kind + " header (nothing after the " + name + ")";
       return false;
@@ -219,12 +225,13 @@ bool parse_pnm(const std::uint8_t* bytes, std::size_t size, int channels, GrayIm
   const char* kind = channels == 1 ? "PGM" : "PPM";
   HeaderReader header{bytes, size, 2, kind};
   std::uint64_t width = 0, height = 0, maxval = 0;
-  if (!header.read_field("width", width, error) || !header.read_field("height", height, error) ||
-      !header.read_field("maxval", maxval, error))
+  std::string width_text, height_text, maxval_text;
+  if (!header.read_field("width", width, width_text, error) ||
+      !header.read_field("height", height, height_text, error) ||
+      !header.read_field("maxval", maxval, maxval_text, error))
     return false;
   if (maxval == 0 || maxval > 65535) {
-    error = std::string("corrupt ") + kind + " header: maxval " + to_text(maxval) +
-            " is outside 1..65535";
+    error = std::string("corrupt ") + kind + " header: maxval " + maxval_text + " is outside 1..65535";
     return false;
   }
   if (maxval > 255) {
@@ -238,7 +245,12 @@ bool parse_pnm(const std::uint8_t* bytes, std::size_t size, int channels, GrayIm
     return false;
   }
   std::size_t raster = header.pos + 1;
-  if (!size_is_acceptable(width, height, kind, error)) return false;
+  if (!size_is_acceptable(width, height, kind, error)) {
+    if (width != 0 && height != 0)  // with the numbers as the file writes them
+      error = std::string(kind) + " dimensions " + width_text + "x" + height_text +
+              " are too large (limit 2^30 pixels)";
+    return false;
+  }
   std::uint64_t needed = width * height * static_cast<std::uint64_t>(channels);
   std::uint64_t present = size - raster;
   if (present < needed) {

@@ -1,6 +1,6 @@
 // CSV and JSON rendering. Numbers are formatted with snprintf into a local buffer (no
 // locale-dependent streams), and JSON strings are escaped by hand: file names may hold
-// quotes, backslashes or control bytes.
+// quotes, backslashes, control bytes or bytes that are not UTF-8.
 #include "output_formats.hpp"
 
 #include <cstdio>
@@ -15,9 +15,33 @@ void append_keypoint_csv(std::string& out, const Keypoint& k) {
   out.append(line, static_cast<std::size_t>(n));
 }
 
+// The length of the well-formed UTF-8 sequence at t[i] (RFC 3629: no overlong forms, no
+// surrogates, nothing above U+10FFFF), or 0.
+std::size_t utf8_sequence(const std::string& t, std::size_t i) {
+  auto byte = [&t](std::size_t k) { return k < t.size() ? static_cast<unsigned char>(t[k]) : 0u; };
+  const unsigned c = byte(i);
+  auto continuation = [&](std::size_t k, unsigned low = 0x80, unsigned high = 0xbf) {
+    return byte(k) >= low && byte(k) <= high;
+  };
+  if (c < 0x80) return 1;
+  if (c >= 0xc2 && c <= 0xdf) return continuation(i + 1) ? 2 : 0;
+  if (c >= 0xe0 && c <= 0xef) {
+    const unsigned low = c == 0xe0 ? 0xa0 : 0x80, high = c == 0xed ? 0x9f : 0xbf;
+    return continuation(i + 1, low, high) && continuation(i + 2) ? 3 : 0;
+  }
+  if (c >= 0xf0 && c <= 0xf4) {
+    const unsigned low = c == 0xf0 ? 0x90 : 0x80, high = c == 0xf4 ? 0x8f : 0xbf;
+    return continuation(i + 1, low, high) && continuation(i + 2) && continuation(i + 3) ? 4 : 0;
+  }
+  return 0;
+}
+
+// JSON text must be Unicode: well-formed UTF-8 passes through, and each byte that is not
+// part of it (a file name is any bytes) becomes U+FFFD, so the document stays valid.
 void append_json_string(std::string& out, const std::string& text) {
   out += '"';
-  for (unsigned char c : text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
     switch (c) {
       case '"': out += "\\\""; break;
       case '\\': out += "\\\\"; break;
@@ -29,10 +53,15 @@ void append_json_string(std::string& out, const std::string& text) {
           char escaped[8];
           std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
           out += escaped;
+        } else if (const std::size_t n = utf8_sequence(text, i)) {
+          out.append(text, i, n);
+          i += n;
+          continue;
         } else {
-          out += static_cast<char>(c);  // UTF-8 passes through unchanged
+          out += "\\ufffd";
         }
     }
+    ++i;
   }
   out += '"';
 }

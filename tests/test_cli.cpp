@@ -225,12 +225,15 @@ TEST_F(Cli, UsageErrors) {
   expect_usage_error({"detect", kPhoto, "--format", "xml"}, "for --format");
   expect_usage_error({"detect", kPhoto, "--repeat", "0"}, "for --repeat");
   expect_usage_error({"detect", kPhoto, "--threads", "-1"}, "for --threads");
+  expect_usage_error({"detect", kPhoto, "--threads", "5000"}, "expected an integer 0..4096");
+  expect_usage_error({"detect", kPhoto, "--threshold", "99999999999"}, "for --threshold");  // not an int
   expect_usage_error({"kernels", "extra"}, "unexpected argument");
 }
 
 TEST_F(Cli, LibraryRejectsOptionValues) {
   expect_failure(run({"detect", kPhoto, "--threshold", "256"}), 1, kPhoto, "threshold");
   expect_failure(run({"detect", kPhoto, "--threshold", "-1"}), 1, kPhoto, "threshold");
+  expect_failure(run({"detect", kPhoto, "--threshold", "2000000"}), 1, kPhoto, "threshold");  // an int
   expect_failure(run({"detect", kPhoto, "--comparison", "inclusive", "--threshold", "0"}), 1, kPhoto,
                  "threshold");
   expect_failure(run({"detect", kPhoto, "--score", "none"}), 1, kPhoto, "none");
@@ -295,6 +298,20 @@ TEST_F(Cli, JsonNamesTheKernelAndTheImage) {
   for (std::size_t at = j.find("{\"x\": "); at != std::string::npos; at = j.find("{\"x\": ", at + 1)) ++objects;
   EXPECT_EQ(objects, rows);
   EXPECT_NE(j.find("\"count\": " + std::to_string(rows) + ","), std::string::npos);
+}
+
+// A file name is any bytes, JSON text is Unicode: UTF-8 in the name passes through, a byte
+// that is not UTF-8 becomes U+FFFD (it was written as it was, and the document was invalid).
+TEST_F(Cli, JsonNamesAFileWhoseNameIsNotUtf8) {
+  fastcorner::io::GrayImage image;
+  std::string error;
+  ASSERT_TRUE(fastcorner::io::load_gray(kPhoto, image, error)) << error;
+  const std::string name = path("caf\xc3\xa9-\xff\xc3.pgm");  // "café-", a stray byte, a cut sequence
+  ASSERT_TRUE(fastcorner::io::write_pgm(name, image.view(), error)) << error;
+  Outcome json = run({"detect", name, "--format", "json", "--quiet"});
+  ASSERT_EQ(json.status, 0) << json.err;
+  EXPECT_NE(json.out.find("caf\xc3\xa9-\\ufffd\\ufffd.pgm\""), std::string::npos) << json.out.substr(0, 200);
+  EXPECT_EQ(json.out.find('\xff'), std::string::npos);
 }
 
 TEST_F(Cli, OutputFileEqualsStdout) {

@@ -149,6 +149,10 @@ TEST_F(ImageIo, PgmAbsurdDimensionsAreRejectedBeforeAllocating) {
   expect_error(write("huge.pgm", "P5\n100000 100000\n255\n"), "too large");
   expect_error(write("wide.pgm", "P5 4294967296 1 255\n"), "too large");
   expect_error(write("digits.pgm", "P5 99999999999999999999999999 1 255\n"), "too large");
+  // a number past the parser's saturation is named as the file writes it (it said 9999999999999)
+  expect_error(write("digits.pgm", "P5 1 12345678901234567890123 255\n"),
+               "dimensions 1x12345678901234567890... are too large");
+  expect_error(write("maxval.pgm", "P5 1 1 123456789012345\nA"), "maxval 123456789012345 is outside");
   expect_error(write("limit.pgm", "P5 32769 32768 255\n"), "too large");  // 2^30 + 2^15 pixels
   expect_error(write("zero.pgm", "P5 0 5 255\n"), "zero width or height");
 }
