@@ -1,5 +1,5 @@
 // Container growth that reports running out of memory instead of throwing (growth.hpp).
-// The one file of the core library, with thread_pool.cpp, compiled with exceptions.
+// With thread_pool.cpp, the only file of the core library compiled with exceptions.
 #include "growth.hpp"
 
 namespace fastcorner {
