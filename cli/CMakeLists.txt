@@ -12,6 +12,9 @@ add_library(fastcorner_imageio STATIC image_io.cpp stb_codec.cpp)
 target_include_directories(fastcorner_imageio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fastcorner_imageio PUBLIC fastcorner)
 target_compile_options(fastcorner_imageio PRIVATE -Wall -Wextra)
+# 64-bit file sizes on 32-bit targets too (armv7): stat() of a file over 2 GiB failed there
+# with EOVERFLOW instead of the reader's own answer.
+target_compile_definitions(fastcorner_imageio PRIVATE _FILE_OFFSET_BITS=64)
 set_source_files_properties(stb_codec.cpp PROPERTIES COMPILE_OPTIONS -w)
 if(FASTCORNER_SANITIZE)
   # stb_image has benign UB that UBSan (with -fno-sanitize-recover) would abort on, e.g.
