@@ -10,5 +10,5 @@ add_executable(count_corners_c count_corners.c)
 target_link_libraries(count_corners_c PRIVATE fastcorner::fastcorner)
 
 add_executable(count_corners_cpp count_corners.cpp)
-target_compile_features(count_corners_cpp PRIVATE cxx_std_11)
+target_compile_features(count_corners_cpp PRIVATE cxx_std_14)  # ImageView{...}: an aggregate with defaults
 target_link_libraries(count_corners_cpp PRIVATE fastcorner::fastcorner)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The drop-in static library: `cmake --install` into a temporary prefix, natively and for
 # aarch64, then the examples in examples/ built against each installed tree both ways
-# (find_package and pkg-config) and run (the aarch64 ones under qemu). Also checks that
+# (find_package, from a C and C++ project and from a C-only one, and pkg-config) and run
+# (the aarch64 ones under qemu). Also checks that
 # the installed tree has exactly the promised files and that the examples need nothing at
 # run time beyond the C and C++ standard libraries.
 set -euo pipefail
@@ -58,10 +59,15 @@ build_examples() {
   cmake -S examples -B "$tmp/ex-cmake-$name" -DCMAKE_BUILD_TYPE=Release \
     -DCMAKE_PREFIX_PATH="$prefix" "${cmake_args[@]}" >/dev/null
   cmake --build "$tmp/ex-cmake-$name" -j"$(nproc)" >/dev/null
+  # A project with only C enabled: the package must name the C++ runtime itself.
+  cmake -S examples/c-only -B "$tmp/ex-c-only-$name" -DCMAKE_BUILD_TYPE=Release \
+    -DCMAKE_PREFIX_PATH="$prefix" "${cmake_args[@]}" >/dev/null
+  cmake --build "$tmp/ex-c-only-$name" >/dev/null
   # The same sources with pkg-config only (PKG_CONFIG_LIBDIR hides the host's .pc files).
   mkdir -p "$tmp/ex-pc-$name"
   PKG_CONFIG_LIBDIR="$prefix/lib/pkgconfig" make -s -C examples OUT="$tmp/ex-pc-$name" "${make_args[@]}"
   for exe in "$tmp"/ex-cmake-"$name"/count_corners_c "$tmp"/ex-cmake-"$name"/count_corners_cpp \
+             "$tmp"/ex-c-only-"$name"/count_corners_c_only \
              "$tmp"/ex-pc-"$name"/count_corners_c "$tmp"/ex-pc-"$name"/count_corners_cpp; do
     check_needed "$exe"
     out=$($runner "$exe")
