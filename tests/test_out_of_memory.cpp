@@ -12,14 +12,21 @@
 #include <new>
 #include <vector>
 
+#include "fastcorner/fastcorner.h"
 #include "fastcorner/fastcorner.hpp"
 #include "src/core/parallel_detect.hpp"  // set_min_pixels_per_thread
 
 namespace {
 std::atomic<std::size_t> g_limit{0};  // 0: none; else allocations above it fail
+std::atomic<int> g_allowed{-1};       // -1: no count; else how many more allocations succeed
 bool refused(std::size_t size) {
   const std::size_t limit = g_limit.load(std::memory_order_relaxed);
-  return limit != 0 && size > limit;
+  if (limit != 0 && size > limit) return true;
+  for (int n = g_allowed.load(); n >= 0;) {
+    if (n == 0) return true;
+    if (g_allowed.compare_exchange_weak(n, n - 1)) break;
+  }
+  return false;
 }
 }  // namespace
 void* operator new(std::size_t size) {
@@ -152,6 +159,20 @@ TEST_P(OutOfMemory, CallersVectorRefusedLeavesItAsItWas) {
   }
   EXPECT_EQ(r.status, Status::out_of_memory);
   EXPECT_TRUE(same(out, kBefore));
+}
+
+// The C API's detector is two allocations, the handle and the detector's state; when the
+// second fails, fc_detector_create returns NULL as its header says (it returned a handle on
+// which every call failed with out_of_memory).
+TEST(OutOfMemoryCApi, DetectorWithoutItsStateIsNull) {
+  g_allowed.store(1);  // the handle, not the state
+  fc_detector* refused_state = fc_detector_create();
+  g_allowed.store(-1);
+  EXPECT_EQ(refused_state, nullptr);
+  fc_detector_destroy(refused_state);
+  fc_detector* detector = fc_detector_create();
+  ASSERT_NE(detector, nullptr);
+  fc_detector_destroy(detector);
 }
 
 INSTANTIATE_TEST_SUITE_P(Threads, OutOfMemory, ::testing::Values(1, 2, 4),

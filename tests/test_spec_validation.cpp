@@ -126,6 +126,43 @@ TEST_P(ValidationTest, HugeStrideOfAFrameTooShortForTheCircle) {
   }
 }
 
+// A moved-from detector works as a new one (it answered out_of_memory: "the detector could
+// not allocate its workspace"), and the one moved to keeps working; so do both sides of a
+// move assignment, on one thread and on two.
+TEST(DetectorMoves, BothSidesKeepWorking) {
+  const std::vector<std::uint8_t> pixels = [] {
+    std::vector<std::uint8_t> p(256 * 192);
+    std::uint32_t s = 7;
+    for (auto& v : p) v = static_cast<std::uint8_t>((s = s * 1103515245u + 12345u) >> 24);
+    return p;
+  }();
+  const ImageView view{pixels.data(), 256, 192, 256};
+  for (int threads : {1, 2}) {
+    Options o;
+    o.threads = threads;
+    std::vector<Keypoint> expected, got;
+    fastcorner::Detector fresh;
+    ASSERT_TRUE(fresh.detect(view, o, expected).ok());
+    ASSERT_FALSE(expected.empty());
+    fastcorner::Detector a;
+    ASSERT_TRUE(a.detect(view, o, got).ok());
+    fastcorner::Detector b(std::move(a));
+    for (fastcorner::Detector* d : {&a, &b}) {
+      got.clear();
+      const Result r = d->detect(view, o, got);
+      ASSERT_TRUE(r.ok()) << r.message;
+      EXPECT_EQ(got.size(), expected.size());
+    }
+    fastcorner::Detector c;
+    c = std::move(b);
+    for (fastcorner::Detector* d : {&b, &c}) {
+      got.clear();
+      ASSERT_TRUE(d->detect(view, o, got).ok());
+      EXPECT_EQ(got.size(), expected.size());
+    }
+  }
+}
+
 TEST_P(ValidationTest, UnknownPattern) {
   for (int p : {-1, 6, 7, 1000}) {
     Options o = opts();

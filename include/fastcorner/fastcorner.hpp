@@ -88,6 +88,7 @@ class Detector {
   ~Detector();
   Detector(const Detector&) = delete;
   Detector& operator=(const Detector&) = delete;
+  // A moved-from detector works as a new one does (its buffers start empty).
   Detector(Detector&& other) noexcept;
   Detector& operator=(Detector&& other) noexcept;
 

@@ -47,7 +47,19 @@ fc_options fc_default_options(void) {
   return o;
 }
 
-fc_detector* fc_detector_create(void) { return new (std::nothrow) fc_detector; }
+fc_detector* fc_detector_create(void) {
+  fc_detector* detector = new (std::nothrow) fc_detector;
+  // A Detector whose own state could not be allocated answers every call with
+  // out_of_memory; an empty frame asks it without work, so that NULL means what the header
+  // says.
+  if (detector != nullptr &&
+      detector->detector.detect(fastcorner::ImageView{}, fastcorner::Options{}, nullptr, 0).status ==
+          fastcorner::Status::out_of_memory) {
+    delete detector;
+    return nullptr;
+  }
+  return detector;
+}
 
 void fc_detector_destroy(fc_detector* detector) { delete detector; }
 

@@ -345,7 +345,11 @@ ParallelState* parallel_state(Detector::Impl& impl) noexcept {
 
 Detector::Detector() noexcept : impl_(new (std::nothrow) Impl) {}
 Detector::~Detector() { delete impl_; }
-Detector::Detector(Detector&& other) noexcept : impl_(other.impl_) { other.impl_ = nullptr; }
+// The moved-from detector gets state of its own, so that it works as a new one would (it
+// answered out_of_memory, which misled); if there is no memory for it, it does answer that.
+Detector::Detector(Detector&& other) noexcept : impl_(other.impl_) {
+  other.impl_ = new (std::nothrow) Impl;
+}
 Detector& Detector::operator=(Detector&& other) noexcept {
   std::swap(impl_, other.impl_);
   return *this;
