@@ -1,8 +1,8 @@
 // Memory that cannot be had during a frame: Status::out_of_memory with a message, never an
 // abort (the API is noexcept and the library is built without exceptions; what grows
 // during a frame grows through src/core/growth.cpp), and nothing of the caller's changed.
-// This binary replaces the global operator new so that a test can make every allocation
-// above a size fail while it calls the detector.
+// This binary replaces the global operator new (support/allocation_hook.hpp) so that a test
+// can make every allocation above a size, or after a count, fail while it calls the detector.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -15,11 +15,13 @@
 #include "fastcorner/fastcorner.h"
 #include "fastcorner/fastcorner.hpp"
 #include "src/core/parallel_detect.hpp"  // set_min_pixels_per_thread
+#include "support/allocation_hook.hpp"
 
 namespace {
 std::atomic<std::size_t> g_limit{0};  // 0: none; else allocations above it fail
 std::atomic<int> g_allowed{-1};       // -1: no count; else how many more allocations succeed
-bool refused(std::size_t size) {
+}  // namespace
+bool fctest::allocation_refused(std::size_t size) {
   const std::size_t limit = g_limit.load(std::memory_order_relaxed);
   if (limit != 0 && size > limit) return true;
   for (int n = g_allowed.load(); n >= 0;) {
@@ -28,23 +30,6 @@ bool refused(std::size_t size) {
   }
   return false;
 }
-}  // namespace
-void* operator new(std::size_t size) {
-  if (!refused(size))
-    if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  return refused(size) ? nullptr : std::malloc(size == 0 ? 1 : size);
-}
-void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept {
-  return operator new(size, tag);
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
