@@ -43,6 +43,7 @@ struct O {
   // interior of a row that is the previous block's one after (kRollingStraddle: one
   // vperm2i128 a block instead of two; for_each_cardinal_block).
   enum { kShiftedRows = 1, kRollingStraddle = 1 };
+  enum { kPolarityAtCandidate = 1 };  // stage 2's polarity at the candidate's index (run_stage_lists)
   static V straddle(V a, V b) { return _mm256_permute2x128_si256(a, b, 0x21); }
   template <int dx>
   static V shifted_by(V straddle_before, V at, V straddle_after) {

@@ -22,7 +22,7 @@ struct Avx512Ops {
   static V at_least(V a, V b) { return _mm512_movm_epi8(_mm512_cmpge_epu8_mask(a, b)); }  // 0xff where a >= b
   // stage 1 beside the centre from aligned vectors; the shifts by 16 bytes before and after
   // a vector differ at 512 bits, so they do not roll from block to block (as in avx2)
-  enum { kShiftedRows = 1, kRollingStraddle = 0 };
+  enum { kShiftedRows = 1, kRollingStraddle = 0, kPolarityAtCandidate = 0 };
   // The pixels dx away on the same row as the vector `at`, from the vectors before, at and
   // after it (valignq + vpalignr, both on port 5, instead of a split load).
   template <int dx>

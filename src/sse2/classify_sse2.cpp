@@ -20,7 +20,7 @@ struct O {
   enum { kLanes = 16 };
   enum { kMaskCompares = 0 };        // no mask registers
   // SSE2 has no byte-wise alignr: stage 1 loads x - 3 and x + 3 (shifted is never called).
-  enum { kShiftedRows = 0, kRollingStraddle = 0 };
+  enum { kShiftedRows = 0, kRollingStraddle = 0, kPolarityAtCandidate = 0 };
   enum { kThresholdLast = 0 };  // stage 1 against p + t and p - t (cardinal_keys)
   template <int dx>
   static V shifted(V, V at, V) { return at; }

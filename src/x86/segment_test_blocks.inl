@@ -512,22 +512,29 @@ __attribute__((always_inline)) inline void run_stage_lists(const RowWindow<N>& w
     // store first in the block or last, as the source's order happened to lead it, and
     // first, avx2 took 1.13 of the time. In the kernels with masks the tie cost more than it
     // saved: untied, avx512 0.973, 0.976, 0.940 (fourteenth session).
+    // With O::kPolarityAtCandidate the polarity goes where the candidate's own entry is (an
+    // address known before the test, where the count's waits for it) and the stage-2 entry is
+    // the candidate's index: avx2's whole detector 0.98 to 0.99 (1920x1080 0.93 to 0.99, own
+    // size 0.96 to 1.025), the 512-bit kernels and sse2 slower (twenty-fourth and fifteenth
+    // sessions, docs/kernels-x86.md).
     int strong = 0;
     for (int i = 0; i < candidates; ++i) {
       const int x = candidate_at[i];
       V polarity;
       const unsigned either = opposite_pairs_candidates<N, n>(w, x, tv, polarity);
+      const int entry = O::kPolarityAtCandidate ? i : x;
       if constexpr (O::kMaskCompares)
-        strong_at[strong] = x;
+        strong_at[strong] = entry;
       else
-        strong_at[strong] = after_test(x, either);
-      O::store(not_dark + W * strong, polarity);
+        strong_at[strong] = after_test(entry, either);
+      O::store(not_dark + W * (O::kPolarityAtCandidate ? i : strong), polarity);
       strong += either;
     }
     MarkWriter marker;
     for (int i = 0; i < strong; ++i) {
-      const int x = strong_at[i];
-      const V strength = lane_polarity_strength<N, n>(w, x, tv, O::load(not_dark + W * i));
+      const int at = O::kPolarityAtCandidate ? strong_at[i] : i;
+      const int x = O::kPolarityAtCandidate ? candidate_at[at] : strong_at[i];
+      const V strength = lane_polarity_strength<N, n>(w, x, tv, O::load(not_dark + W * at));
       O::store(out + x, strength);
       if (marks != nullptr) marker.add(marks, x, O::nonzero_lanes(strength));
     }
