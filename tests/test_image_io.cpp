@@ -213,6 +213,18 @@ TEST_F(ImageIo, TruncatedAndCorruptPng) {
   expect_error(write("sig.png", png.substr(0, 8)), "truncated or corrupt PNG");
   std::string junk = png.substr(0, 8) + std::string(200, '\x5a');
   expect_error(write("junk.png", junk), "truncated or corrupt PNG");
+  // Cut right after a whole IDAT chunk: stb reads zeros past the end and names a chunk type
+  // of NUL bytes, an empty reason ("stb_image: )" was the message); the reason is text.
+  const std::size_t idat = png.find("IDAT");
+  ASSERT_NE(idat, std::string::npos);
+  const std::size_t length = static_cast<unsigned char>(png[idat - 4]) << 24 | static_cast<unsigned char>(png[idat - 3]) << 16 |
+                             static_cast<unsigned char>(png[idat - 2]) << 8 | static_cast<unsigned char>(png[idat - 1]);
+  GrayImage image;
+  std::string error;
+  EXPECT_FALSE(fastcorner::io::load_gray(write("cut2.png", png.substr(0, idat + 4 + length + 4)), image, error));
+  EXPECT_NE(error.find("truncated or corrupt PNG"), std::string::npos) << error;
+  EXPECT_EQ(error.find("stb_image: )"), std::string::npos) << error;
+  for (char c : error) EXPECT_TRUE(c >= ' ' && c <= '~') << static_cast<int>(c);
 }
 
 TEST_F(ImageIo, HugePngHeaderIsRejectedBeforeDecoding) {
