@@ -37,17 +37,20 @@ std::string to_text(std::uint64_t value) {
   return buffer;
 }
 
+// The messages name the dimensions as `width_text` and `height_text` (a PGM's as the file
+// writes them, past its parser's saturation), else as numbers.
 bool size_is_acceptable(std::uint64_t width, std::uint64_t height, const char* what,
-                        std::string& error) {
+                        std::string& error, const std::string& width_text = "",
+                        const std::string& height_text = "") {
+  const std::string dimensions = (width_text.empty() ? to_text(width) : width_text) + "x" +
+                                 (height_text.empty() ? to_text(height) : height_text);
   if (width == 0 || height == 0) {
-    error = std::string("invalid ") + what + " dimensions " + to_text(width) + "x" +
-            to_text(height) + " (zero width or height)";
+    error = std::string("invalid ") + what + " dimensions " + dimensions + " (zero width or height)";
     return false;
   }
   // Each factor is below 2^31 by construction of the callers, so the product fits.
   if (width > 0x7fffffff || height > 0x7fffffff || width * height > kMaxPixels) {
-    error = std::string(what) + " dimensions " + to_text(width) + "x" + to_text(height) +
-            " are too large (limit 2^30 pixels)";
+    error = std::string(what) + " dimensions " + dimensions + " are too large (limit 2^30 pixels)";
     return false;
   }
   return true;
@@ -245,12 +248,7 @@ bool parse_pnm(const std::uint8_t* bytes, std::size_t size, int channels, GrayIm
     return false;
   }
   std::size_t raster = header.pos + 1;
-  if (!size_is_acceptable(width, height, kind, error)) {
-    if (width != 0 && height != 0)  // with the numbers as the file writes them
-      error = std::string(kind) + " dimensions " + width_text + "x" + height_text +
-              " are too large (limit 2^30 pixels)";
-    return false;
-  }
+  if (!size_is_acceptable(width, height, kind, error, width_text, height_text)) return false;
   std::uint64_t needed = width * height * static_cast<std::uint64_t>(channels);
   std::uint64_t present = size - raster;
   if (present < needed) {
