@@ -145,6 +145,29 @@ TEST(PerCallForcing, KernelNamesAreUniqueAndAutoIsNotOne) {
   EXPECT_TRUE(kernel_usable("reference"));
 }
 
+// "supported" is whether this CPU could run the kernel, compiled in or not, so that a
+// build that leaves a kernel out still tells its user what the CPU would run (until the
+// twenty-fifth session it said "no" for every kernel left out). Checked against the
+// compiler's own CPU test where there is one; .ci/steps/08-minimal-build.sh runs this in a
+// build without the 512-bit, xsimd and Highway kernels.
+TEST(KernelInfo, SupportedIsTheCpusAnswerCompiledInOrNot) {
+  for (std::size_t i = 0; i < fastcorner::kernel_count(); ++i) {
+    const fastcorner::KernelInfo k = fastcorner::kernel_info(i);
+    SCOPED_TRACE(k.name);
+    EXPECT_EQ(k.supported, fastcorner::detail::registry_entry(i).supported());
+    const std::string name = k.name;
+    if (name == "scalar" || name == "reference" || name == "tree") EXPECT_TRUE(k.supported);
+#if defined(__x86_64__) || defined(__i386__)
+    if (name == "sse2" || name == "xsimd-sse2") EXPECT_EQ(k.supported, !!__builtin_cpu_supports("sse2"));
+    if (name == "avx2" || name == "xsimd-avx2" || name == "hwy-avx2")
+      EXPECT_EQ(k.supported, !!__builtin_cpu_supports("avx2"));
+    if (name == "avx512")
+      EXPECT_EQ(k.supported, __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw"));
+    if (name == "neon" || name == "xsimd-neon" || name == "hwy-neon") EXPECT_FALSE(k.supported);
+#endif
+  }
+}
+
 #ifdef FASTCORNER_FORCING_NAMES
 // tests/contract.cmake makes one forcing.<name> ctest entry per registry name it finds in
 // dispatch/registry.cpp: make sure that scan missed no kernel.

@@ -90,7 +90,9 @@ fc_status fc_detect(fc_detector* detector, const fc_image* image, const fc_optio
 
 const char* fc_status_string(fc_status status);
 
-/* Kernels in priority order. */
+/* Kernels in priority order (the rule that picks one: fastcorner.hpp, KernelInfo).
+ * `supported` is whether this CPU and OS could run it, compiled in or not; a kernel runs
+ * only where both `compiled` and `supported` are non-zero. */
 size_t fc_kernel_count(void);
 typedef struct fc_kernel_info {
   const char* name;

@@ -114,13 +114,15 @@ class Detector {
   Impl* impl_;
 };
 
-// The kernels this build knows, in priority order (the dispatcher picks the first one that
-// is compiled in and supported, unless forced).
+// The kernels this build knows, in priority order. Unless forced, the dispatcher picks the
+// first one that is compiled in, supported and eligible for "auto" (hwy, tree and reference
+// run only when forced), except that on AMD CPUs avx512 comes first (README, "Kernels and
+// dispatch"). A kernel runs only where compiled && supported.
 struct KernelInfo {
   const char* name;         // "avx2", "sse2", "scalar", "reference", ...
   const char* description;  // the instruction set and the approach
   bool compiled;            // built into this library
-  bool supported;           // this CPU and OS can run it
+  bool supported;           // this CPU and OS could run it (whether or not it is compiled in)
   bool active;              // what "auto" selects in this process
 };
 std::size_t kernel_count() noexcept;

@@ -32,8 +32,10 @@ std::size_t kernel_count() noexcept { return detail::registry_size(); }
 KernelInfo kernel_info(std::size_t index) noexcept {
   if (index >= detail::registry_size()) return KernelInfo{"", "", false, false, false};
   const detail::KernelEntry& k = detail::registry_entry(index);
-  return KernelInfo{k.name, k.description, k.classify != nullptr,
-                    k.classify != nullptr && k.supported(), detail::auto_choice().kernel == &k};
+  // supported is the CPU's answer alone, so that a build that leaves a kernel out still
+  // says whether this CPU could run it
+  return KernelInfo{k.name, k.description, k.classify != nullptr, k.supported(),
+                    detail::auto_choice().kernel == &k};
 }
 
 DispatchInfo dispatch_info() noexcept {
