@@ -107,6 +107,28 @@ TEST_P(ValidationTest, SizesWhoseProductOverflows) {
   }
 }
 
+// The width must leave the detector's arithmetic in int (rows padded to 64, loops that step
+// past the width) and its working rows addressable: on a 32-bit system 19 rows of bytes and
+// 16-bit scores of a 226-million-pixel row wrapped size_t, and the kernel wrote past a
+// 640-byte buffer (a review session's report, twenty-fifth session). One row, so that an
+// image that passes has nothing to test and is never read.
+TEST_P(ValidationTest, WidthsTheWorkingRowsCannotHold) {
+  expect_error({noise.pixels, INT_MAX - 127, 1, INT_MAX - 127}, opts(), Status::size_overflow);
+  expect_error({noise.pixels, INT_MAX, 1, INT_MAX}, opts(), Status::size_overflow);
+  for (const int width : {40000000, 226050944, INT_MAX - 128}) {
+    const fastcorner::ImageView view{noise.pixels, width, 1, width};
+    if (sizeof(std::ptrdiff_t) == 4) {
+      expect_error(view, opts(), Status::size_overflow);
+    } else {
+      fastcorner::Detector detector;
+      std::vector<Keypoint> out;
+      const Result r = detector.detect(view, opts(), out);
+      EXPECT_EQ(r.status, Status::ok) << width << ": " << r.message;
+      EXPECT_TRUE(out.empty());
+    }
+  }
+}
+
 // Fewer rows than a circle needs: nothing is tested, so any stride is valid (only
 // (height - 1) * stride + width must be addressable). The ring's offsets, radius * stride,
 // were computed before that early return and overflowed (UBSan, under CI's sanitizer build).

@@ -352,6 +352,78 @@ TEST_P(Threads, WarmedUpThreadedFramesAllocateNothing) {
   }
 }
 
+// A frame the size of one seen, with its keypoints in other rows (and so in other bands and
+// on other threads), allocates nothing either, in every output form: until the twenty-fifth
+// session each band kept a list of its own, which grew whenever a band held more keypoints
+// than it ever had. Frame B is frame A upside down, which has exactly its keypoints (the
+// circles, the arcs and the NMS are symmetric under the flip).
+TEST(ThreadedFrames, KeypointsInOtherRowsAllocateNothing) {
+  const int w = 1024, h = 1024;
+  std::vector<std::uint8_t> a(static_cast<std::size_t>(w) * h, 100), b(a.size());
+  std::mt19937 rng(11);
+  for (int y = h - 300; y < h; ++y)
+    for (int x = 0; x < w; ++x) a[static_cast<std::size_t>(y) * w + x] = static_cast<std::uint8_t>(rng());
+  for (int y = 0; y < h; ++y)
+    std::copy_n(&a[static_cast<std::size_t>(h - 1 - y) * w], w, &b[static_cast<std::size_t>(y) * w]);
+  const fastcorner::ImageView frame_a{a.data(), w, h, w}, frame_b{b.data(), w, h, w};
+  std::vector<Keypoint> buffer(1 << 18), vec;
+  vec.reserve(1 << 18);  // the caller's vector: its growth is the caller's
+  for (const int n : {2, 4}) {
+    Options o;
+    o.threads = n;
+    fastcorner::Detector det;
+    std::size_t found_a = 0;
+    auto all_forms = [&](const fastcorner::ImageView& frame, std::size_t* found) {
+      const fastcorner::Result whole = det.detect(frame, o, buffer.data(), buffer.size());
+      ASSERT_TRUE(whole.ok()) << whole.message;
+      EXPECT_EQ(det.detect(frame, o, buffer.data(), 10).status, fastcorner::Status::truncated);
+      EXPECT_EQ(det.detect(frame, o, nullptr, 0).found, whole.found);
+      ASSERT_TRUE(det.detect(frame, o, vec).ok());
+      EXPECT_EQ(vec.size(), whole.found);
+      *found = whole.found;
+    };
+    all_forms(frame_a, &found_a);  // warm-up
+    ASSERT_GT(found_a, 1000u);
+    const long before = g_allocations.load();
+    std::size_t found_b = 0;
+    all_forms(frame_b, &found_b);
+    EXPECT_EQ(g_allocations.load() - before, 0) << "threads=" << n;
+    EXPECT_EQ(found_b, found_a);
+  }
+}
+
+// Move assignment lets go of the target's buffers and helper threads at once (a swap left
+// them to the moved-from detector until its end), and the moved-from detector starts empty.
+TEST(ThreadedFrames, MoveAssignmentReleasesTheTargetsHelpers) {
+  auto threads_now = [] {
+    std::error_code error;
+    long n = 0;
+    for (auto it = std::filesystem::directory_iterator("/proc/self/task", error);
+         !error && it != std::filesystem::directory_iterator(); it.increment(error))
+      ++n;
+    return error ? -1 : n;
+  };
+  if (threads_now() <= 0) GTEST_SKIP() << "no /proc/self/task to count threads with";
+  std::vector<std::uint8_t> pixels(1024 * 1024);
+  std::mt19937 rng(3);
+  for (auto& v : pixels) v = static_cast<std::uint8_t>(rng());
+  const fastcorner::ImageView view{pixels.data(), 1024, 1024, 1024};
+  Options o;
+  o.threads = 2;
+  std::vector<Keypoint> expected, got;
+  ASSERT_TRUE(fastcorner::Detector().detect(view, o, expected).ok());
+  fastcorner::Detector source, target;
+  ASSERT_TRUE(source.detect(view, o, got).ok());
+  ASSERT_TRUE(target.detect(view, o, got).ok());
+  const long before = threads_now();
+  target = std::move(source);
+  EXPECT_EQ(threads_now(), before - 1) << "the target's helper thread is gone";
+  for (fastcorner::Detector* d : {&source, &target}) {
+    ASSERT_TRUE(d->detect(view, o, got).ok());
+    EXPECT_EQ(got.size(), expected.size());
+  }
+}
+
 // The guided bands partition the rows in order, shrink towards the end (so the threads
 // finish together) and are never thinner than 16 rows but for the remainder at the end.
 TEST(GuidedBands, PartitionTheRowsAndShrink) {

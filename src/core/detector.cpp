@@ -7,6 +7,7 @@
 // so that the untested border rows need no special case; for the default NMS rule, marks
 // beside it say which 64-pixel steps of a row hold a strength at all.
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <memory>
 #include <new>
@@ -25,8 +26,6 @@
 namespace fastcorner {
 namespace detail {
 namespace {
-
-constexpr int kStripRows = 16;
 
 // Where the keypoints go: the caller's buffer (counting past its capacity) or a vector.
 // push() takes survivors in raster order, as keypoints (the default rule) or as one row's
@@ -51,21 +50,22 @@ struct BufferSink {
     found += static_cast<std::size_t>(n);
   }
 };
-// Into a vector: `staged`, then copied to the caller's `out` once the frame is done
-// (Workspace::staged), or straight into `out` when staged == out (a band of a threaded
-// frame: the detector's own list). A list that cannot grow ends the frame as out_of_memory.
-struct VectorSink {
-  std::vector<Keypoint>* out;
-  std::vector<Keypoint>* staged;
+// Appended to a list the detector keeps, at most `cap` keypoints (those past it are only
+// counted): Workspace::staged for the vector form of detect(), copied to the caller's vector
+// once the frame is done so that an error leaves that as it was, or a thread's list in a
+// threaded frame (parallel_detect.cpp). A list that cannot grow ends the frame as
+// out_of_memory.
+struct ListSink {
+  std::vector<Keypoint>* list;
+  std::size_t cap;
   std::size_t found = 0;
   bool failed = false;
-  void begin() { staged->clear(); }
+  void begin() {}
   bool ran_out_of_memory() const { return failed; }
-  void finish() {
-    if (staged != out && !replace(*out, *staged)) failed = true;
-  }
+  void finish() {}
   void push(const Keypoint* kps, int n) {
-    if (!failed && !append(*staged, kps, static_cast<std::size_t>(n))) failed = true;
+    const std::size_t kept = std::min(static_cast<std::size_t>(n), found < cap ? cap - found : 0);
+    if (!failed && kept != 0 && !append(*list, kps, kept)) failed = true;
     found += static_cast<std::size_t>(n);
   }
   void push(const std::int32_t* xs, int y, const std::int32_t* scores, int n) {
@@ -158,7 +158,6 @@ Status run_rows(Workspace& ws, const KernelEntry& kernel, const ImageView& image
   // row e, zeroed for the last strip (no neighbour below the classified rows). Columns
   // outside [r, w - r) are zeroed once and never written by a kernel.
   const std::ptrdiff_t map_stride = (static_cast<std::ptrdiff_t>(w) + 63) & ~std::ptrdiff_t{63};
-  constexpr int kMapRows = kStripRows + 3;
   const bool sad = options.score == Score::sad;
   // 64 zero bytes before and after the strength rows: NMS reads one pixel left of x = 0 and
   // up to 32 past the last word of the row below.
@@ -325,14 +324,33 @@ Result detect_into(Workspace& ws, const ImageView& image, const Options& options
   return r;
 }
 
-Result detect_rows_vector(Workspace& ws, const ImageView& image, const Options& options,
-                          int y_begin, int y_end, std::vector<Keypoint>& out,
-                          bool out_kept_on_error) noexcept {
-  VectorSink sink{&out, out_kept_on_error ? &ws.staged : &out};
+Result detect_rows_appending(Workspace& ws, const ImageView& image, const Options& options,
+                             int y_begin, int y_end, std::vector<Keypoint>& list,
+                             std::size_t cap) noexcept {
+  ListSink sink{&list, cap};
   Result r = detect_with(ws, image, options, y_begin, y_end, sink);
-  r.written = r.status == Status::ok ? out.size() : 0;
+  r.written = r.status == Status::ok ? std::min(r.found, cap) : 0;
   return r;
 }
+
+namespace {
+// The vector form on one thread: gathered in ws.staged, then copied, so that an error leaves
+// `out` as it was.
+Result detect_rows_vector(Workspace& ws, const ImageView& image, const Options& options,
+                          int y_begin, int y_end, std::vector<Keypoint>& out) noexcept {
+  ws.staged.clear();
+  Result r = detect_rows_appending(ws, image, options, y_begin, y_end, ws.staged, SIZE_MAX);
+  if (r.status != Status::ok) return r;
+  if (!replace(out, ws.staged)) {
+    Result failed;
+    failed.status = Status::out_of_memory;
+    failed.message = "could not allocate memory for the keypoints";
+    return failed;
+  }
+  r.written = out.size();
+  return r;
+}
+}  // namespace
 
 // Threads: whole row bands go to the Detector's pool (parallel_detect.cpp), created on the
 // first threaded frame and kept.
@@ -350,8 +368,14 @@ Detector::~Detector() { delete impl_; }
 Detector::Detector(Detector&& other) noexcept : impl_(other.impl_) {
   other.impl_ = new (std::nothrow) Impl;
 }
+// Assignment releases this detector's buffers and helper threads at once, and the source
+// starts empty as above (a swap left it holding them until its own end).
 Detector& Detector::operator=(Detector&& other) noexcept {
-  std::swap(impl_, other.impl_);
+  if (this != &other) {
+    delete impl_;
+    impl_ = other.impl_;
+    other.impl_ = new (std::nothrow) Impl;
+  }
   return *this;
 }
 
@@ -383,7 +407,7 @@ Result Detector::detect(const ImageView& image, const Options& options,
     return detail::detect_parallel(*impl_->parallel, impl_->workspace, image, options, threads,
                                    nullptr, 0, &out);
   return detail::detect_rows_vector(impl_->workspace, image, options, 0,
-                                    image.height > 0 ? image.height : 0, out, true);
+                                    image.height > 0 ? image.height : 0, out);
 }
 
 Result Detector::detect_rows(const ImageView& image, const Options& options, int y_begin,

@@ -13,6 +13,12 @@
 namespace fastcorner {
 namespace detail {
 
+// The strength map is a rolling buffer of kStripRows rows plus three (detector.cpp), each
+// padded to a multiple of 64 pixels, of bytes and, with SAD scores, 16-bit scores: what a
+// frame's width must leave addressable (validate_image).
+constexpr int kStripRows = 16;
+constexpr int kMapRows = kStripRows + 3;
+
 struct Workspace {
   std::unique_ptr<std::uint8_t[]> strength;  // kernel output, one byte per pixel
   std::size_t strength_capacity = 0;

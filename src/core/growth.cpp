@@ -44,6 +44,12 @@ bool grow_to(std::vector<std::vector<Keypoint>>& v, std::size_t n) noexcept {
 bool grow_to(std::vector<Result>& v, std::size_t n) noexcept {
   return v.size() >= n || completed([&] { v.resize(n); });
 }
+bool grow_to(std::vector<int>& v, std::size_t n) noexcept {
+  return v.size() >= n || completed([&] { v.resize(n); });
+}
+bool grow_to(std::vector<std::size_t>& v, std::size_t n) noexcept {
+  return v.size() >= n || completed([&] { v.resize(n); });
+}
 
 }  // namespace detail
 }  // namespace fastcorner

@@ -26,6 +26,8 @@ bool replace(std::vector<Keypoint>& v, const std::vector<Keypoint>& from) noexce
 bool grow_to(std::vector<Workspace>& v, std::size_t n) noexcept;
 bool grow_to(std::vector<std::vector<Keypoint>>& v, std::size_t n) noexcept;
 bool grow_to(std::vector<Result>& v, std::size_t n) noexcept;
+bool grow_to(std::vector<int>& v, std::size_t n) noexcept;
+bool grow_to(std::vector<std::size_t>& v, std::size_t n) noexcept;
 
 }  // namespace detail
 }  // namespace fastcorner

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdint>
 #include <cstring>
 #include <thread>
 
@@ -40,6 +41,7 @@ struct FrameJob {
   Workspace* caller_workspace;
   const ImageView* image;
   const Options* options;
+  std::size_t cap;  // keypoints a band keeps: the output's capacity
   int bands;
   std::atomic<int> next_band{0};
 };
@@ -63,14 +65,16 @@ namespace {
 
 void run_bands(void* context, int participant) {
   FrameJob& job = *static_cast<FrameJob*>(context);
-  Workspace& ws = participant == 0 ? *job.caller_workspace
-                                   : job.state->helper_workspaces[participant - 1];
+  ParallelState& state = *job.state;
+  Workspace& ws = participant == 0 ? *job.caller_workspace : state.helper_workspaces[participant - 1];
+  std::vector<Keypoint>& list = state.thread_points[participant];
   for (;;) {
     const int band = job.next_band.fetch_add(1, std::memory_order_relaxed);
     if (band >= job.bands) return;
-    job.state->band_results[band] =
-        detect_rows_vector(ws, *job.image, *job.options, job.state->band_bounds[band],
-                           job.state->band_bounds[band + 1], job.state->band_points[band], false);
+    state.band_thread[band] = participant;
+    state.band_begin[band] = list.size();
+    state.band_results[band] = detect_rows_appending(ws, *job.image, *job.options, state.band_bounds[band],
+                                                     state.band_bounds[band + 1], list, job.cap);
   }
 }
 
@@ -132,19 +136,24 @@ Result detect_parallel(ParallelState& state, Workspace& caller_workspace,
   // If the system refuses some threads, run with those it gave (same output).
   participants = std::min(participants, 1 + state.pool.ensure_helpers(participants - 1));
   const int bands = plan_bands(image.height, participants, state.band_bounds);
+  const std::size_t n_bands = static_cast<std::size_t>(bands);
   if (bands == 0 || !grow_to(state.helper_workspaces, static_cast<std::size_t>(participants - 1)) ||
-      !grow_to(state.band_points, static_cast<std::size_t>(bands)) ||
-      !grow_to(state.band_results, static_cast<std::size_t>(bands))) {
+      !grow_to(state.thread_points, static_cast<std::size_t>(participants)) ||
+      !grow_to(state.band_results, n_bands) || !grow_to(state.band_thread, n_bands) ||
+      !grow_to(state.band_begin, n_bands)) {
     result.status = Status::out_of_memory;
     result.message = "could not allocate the bands of a threaded frame";
     return result;
   }
+  for (int p = 0; p < participants; ++p) state.thread_points[p].clear();
 
-  FrameJob job{&state, &caller_workspace, &image, &options, bands};
+  // The vector form keeps every keypoint, the buffer form the first `capacity` of each band
+  // (enough for the first `capacity` of the frame).
+  FrameJob job{&state, &caller_workspace, &image, &options, out_vector != nullptr ? SIZE_MAX : capacity, bands};
   state.pool.run(participants, &run_bands, &job);
   equalize_workspaces(state, caller_workspace, participants);
 
-  std::size_t found = 0;
+  std::size_t found = 0, stored = 0;
   for (int b = 0; b < bands; ++b) {
     const Result& r = state.band_results[b];
     if (r.status != Status::ok) {
@@ -152,8 +161,14 @@ Result detect_parallel(ParallelState& state, Workspace& caller_workspace,
       result.message = r.message;
       return result;
     }
-    found += state.band_points[b].size();
+    found += r.found;
+    stored += r.written;
   }
+  // Room in every list for the most a frame has stored (a failure is only a missed
+  // optimisation: the next frame's lists grow as they need).
+  state.most_stored = std::max(state.most_stored, stored);
+  for (int p = 0; p < participants; ++p) reserve(state.thread_points[p], state.most_stored);
+  auto band_points = [&](int b) { return state.thread_points[state.band_thread[b]].data() + state.band_begin[b]; };
 
   if (out_vector != nullptr) {
     // room for all of them first: if there is none, the caller's vector is as it was
@@ -164,15 +179,15 @@ Result detect_parallel(ParallelState& state, Workspace& caller_workspace,
     }
     out_vector->clear();
     for (int b = 0; b < bands; ++b)  // within the capacity: allocates nothing
-      out_vector->insert(out_vector->end(), state.band_points[b].begin(), state.band_points[b].end());
+      out_vector->insert(out_vector->end(), band_points(b), band_points(b) + state.band_results[b].written);
     result.found = result.written = found;
     return result;
   }
   // The first `capacity` keypoints in raster order, and the total found (SPEC 6).
   std::size_t written = 0;
   for (int b = 0; b < bands && written < capacity; ++b) {
-    const std::size_t n = std::min(state.band_points[b].size(), capacity - written);
-    if (n > 0) std::memcpy(out + written, state.band_points[b].data(), n * sizeof(Keypoint));
+    const std::size_t n = std::min(state.band_results[b].written, capacity - written);
+    if (n > 0) std::memcpy(out + written, band_points(b), n * sizeof(Keypoint));
     written += n;
   }
   result.found = found;

@@ -18,12 +18,21 @@ namespace fastcorner {
 namespace detail {
 
 // Everything a Detector keeps for threaded frames, so that a warmed-up Detector allocates
-// nothing per frame: the pool, a workspace per helper and a keypoint list per band.
+// nothing per frame: the pool, a workspace per helper and a keypoint list per thread. Each
+// thread appends the keypoints of the bands it takes to its own list (at most the output's
+// capacity per band), and band b's are band_count[b] keypoints from band_begin[b] of
+// thread band_thread[b]'s list. After a frame every list is reserved to the most keypoints
+// a frame has stored, so that a frame no larger than one seen allocates nothing however
+// its keypoints fall among the bands and the threads (per-band lists grew whenever a band
+// held more than it ever had: twenty-fifth session).
 struct ParallelState {
   ThreadPool pool;
-  std::vector<Workspace> helper_workspaces;      // participant p >= 1 uses [p - 1]
-  std::vector<std::vector<Keypoint>> band_points;  // one list per band, kept between frames
+  std::vector<Workspace> helper_workspaces;        // participant p >= 1 uses [p - 1]
+  std::vector<std::vector<Keypoint>> thread_points;  // participant p's list, kept between frames
+  std::size_t most_stored = 0;                     // the most keypoints a frame has stored
   std::vector<Result> band_results;
+  std::vector<int> band_thread;
+  std::vector<std::size_t> band_begin;
   std::vector<int> band_bounds;  // band b is rows [band_bounds[b], band_bounds[b + 1])
 };
 
@@ -45,12 +54,12 @@ int plan_bands(int height, int participants, std::vector<int>& bounds);
 void set_min_pixels_per_thread(long long pixels) noexcept;
 
 // Defined in detector.cpp: the keypoints of detect() whose row lies in [y_begin, y_end),
-// replacing `out` (validated like detect()). On an error `out` is left untouched if
-// out_kept_on_error (the keypoints are then gathered in ws and copied), else it holds
-// whatever part of the keypoints was listed (a band's own list).
-Result detect_rows_vector(Workspace& ws, const ImageView& image, const Options& options,
-                          int y_begin, int y_end, std::vector<Keypoint>& out,
-                          bool out_kept_on_error) noexcept;
+// validated like detect(), appended to `list`: at most `cap` of them, the first in raster
+// order (Result::written says how many; Result::found counts them all). On an error `list`
+// holds whatever part was appended.
+Result detect_rows_appending(Workspace& ws, const ImageView& image, const Options& options,
+                             int y_begin, int y_end, std::vector<Keypoint>& list,
+                             std::size_t cap) noexcept;
 
 // detect() over `participants` threads (from plan_participants, > 1). Writes either the
 // first `capacity` keypoints to `out` (out_vector == nullptr) or all of them to

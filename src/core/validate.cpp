@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "detector_impl.hpp"
 #include "patterns.hpp"
 
 namespace fastcorner {
@@ -21,6 +22,15 @@ Check validate_image(const ImageView& image) noexcept {
     if (image.stride > 0 && static_cast<std::ptrdiff_t>(image.height - 1) > (max - image.width) / image.stride)
       return {Status::size_overflow, "image stride * height overflows the address space"};
   }
+  // The detector's rows are padded to 64 pixels and its x loops step past the width by up to
+  // 64, in int; its working rows (kMapRows of bytes and 16-bit scores) must be addressable,
+  // which on a 32-bit system bounds the width at about 37 million pixels.
+  if (image.width > std::numeric_limits<int>::max() - 128)
+    return {Status::size_overflow, "image width is too large (at most INT_MAX - 128)"};
+  constexpr std::ptrdiff_t kWorkingBytesPerColumn = kMapRows * (1 + 2);
+  if (static_cast<std::ptrdiff_t>(image.width) + 128 >
+      (std::numeric_limits<std::ptrdiff_t>::max() - 1024) / kWorkingBytesPerColumn)
+    return {Status::size_overflow, "image width * the detector's working rows overflows the address space"};
   return {Status::ok, ""};
 }
 
