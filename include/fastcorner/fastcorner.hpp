@@ -81,7 +81,8 @@ int pattern_radius(Pattern pattern) noexcept;
 const char* pattern_name(Pattern pattern) noexcept;  // "9_16", ... or "" if invalid
 
 // A reusable detector. It keeps its working buffers, so detecting frame after frame
-// allocates nothing once it has seen the largest frame. Not thread-safe: use one per thread.
+// allocates nothing once it has seen the largest frame (in pixels; with threads or into a
+// std::vector, in keypoints too). Not thread-safe: use one per thread.
 class Detector {
  public:
   Detector() noexcept;
