@@ -143,6 +143,10 @@ TEST_F(ImageIo, PgmCorruptHeader) {
   expect_error(write("h2.pgm", "P5 -4 4 255\nabcd"), "corrupt PGM header");
   expect_error(write("h3.pgm", "P54 4 255\nabcd"), "corrupt PGM header");
   expect_error(write("h4.pgm", "P5 1 1 255Xabcd"), "no whitespace after the maxval");
+  // A comment right after the maxval: whether its newline ends the header is read two ways
+  // (Netpbm's description says not, its library yes), so the file is refused, not read a
+  // byte off (docs/cli.md).
+  expect_error(write("h5.pgm", "P5 1 1 255#c\n\nA"), "no whitespace after the maxval");
 }
 
 TEST_F(ImageIo, PgmAbsurdDimensionsAreRejectedBeforeAllocating) {
