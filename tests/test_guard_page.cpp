@@ -120,6 +120,78 @@ TEST_P(GuardPageTest, NoReadOutsideTheView) {
   }
 }
 
+// Every row of the view between PROT_NONE pages: each row's last pixel right before one
+// (a read into the padding between width and stride faults, which the test above, with
+// its one guard after the last row, cannot see), or each row's first pixel right after one
+// (a read before x = 0 of any row). Widths 1 to 200 and some that cut a row into several
+// of the x86 kernels' chunks of blocks (64 blocks: 1024, 2048 and 4096 pixels). A review
+// session's stricter harness, made a test in the twenty-fifth session.
+class RowGuardedImage {
+ public:
+  // rows of `width` bytes, each in its own run of pages, `last_at_guard`: each row ends
+  // right before a PROT_NONE page, else each row starts right after one
+  RowGuardedImage(int width, int height, bool last_at_guard) {
+    const std::size_t page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+    stride_ = static_cast<std::ptrdiff_t>((static_cast<std::size_t>(width) + page - 1) / page * page + page);
+    mapped_ = static_cast<std::size_t>(stride_) * static_cast<std::size_t>(height) + page;
+    void* p = mmap(nullptr, mapped_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (p == MAP_FAILED) return;
+    base_ = static_cast<std::uint8_t*>(p);
+    // row y owns [y * stride, (y + 1) * stride); its guard is that run's last page
+    // (last_at_guard) or its first one, and one more page closes the last run
+    for (int y = 0; y <= height; ++y) {
+      std::uint8_t* guard = base_ + static_cast<std::size_t>(y) * stride_ +
+                            (last_at_guard ? static_cast<std::size_t>(stride_) - page : 0);
+      if (y == height) guard = base_ + mapped_ - page;
+      if (mprotect(guard, page, PROT_NONE) != 0) {
+        munmap(base_, mapped_);
+        base_ = nullptr;
+        return;
+      }
+    }
+    data_ = last_at_guard ? base_ + (stride_ - static_cast<std::ptrdiff_t>(page)) - width : base_ + page;
+  }
+  ~RowGuardedImage() {
+    if (base_) munmap(base_, mapped_);
+  }
+  RowGuardedImage(const RowGuardedImage&) = delete;
+  RowGuardedImage& operator=(const RowGuardedImage&) = delete;
+  bool ok() const { return base_ != nullptr; }
+  std::uint8_t* data() { return data_; }
+  std::ptrdiff_t stride() const { return stride_; }
+
+ private:
+  std::uint8_t* base_ = nullptr;
+  std::uint8_t* data_ = nullptr;
+  std::ptrdiff_t stride_ = 0;
+  std::size_t mapped_ = 0;
+};
+
+TEST_P(GuardPageTest, EveryRowBetweenGuardPages) {
+  std::vector<int> widths;
+  const int width_step = std::string(kernel()) == "reference" ? 7 : 1;
+  for (int width = 1; width <= 200; width += width_step) widths.push_back(width);
+  for (int width : {255, 257, 1023, 1025, 2047, 2049, 4100}) widths.push_back(width);
+  static const std::vector<int> heights =
+      reduced_scale() ? std::vector<int>{3, 7, 8} : std::vector<int>{1, 3, 5, 7, 8, 12};
+  for (int width : widths) {
+    for (int height : heights) {
+      std::mt19937 rng(static_cast<unsigned>(width * 1000 + height));  // as above: same memo
+      Canvas tight(width, height, 0);
+      for (auto& px : tight.pixels) px = static_cast<std::uint8_t>(rng() & 255);
+      for (const bool last_at_guard : {true, false}) {
+        RowGuardedImage img(width, height, last_at_guard);
+        ASSERT_TRUE(img.ok());
+        for (int y = 0; y < height; ++y)
+          std::memcpy(img.data() + y * img.stride(), &tight.pixels[static_cast<std::size_t>(y) * width], width);
+        check({img.data(), width, height, img.stride()}, tight, width, height, img.stride(),
+              last_at_guard ? "every row's last pixel before PROT_NONE" : "every row's first pixel after PROT_NONE");
+        if (HasFatalFailure()) return;
+      }
+    }
+  }
+}
+
 SPEC_INSTANTIATE_FOR_ALL_KERNELS(GuardPageTest);
 
 }  // namespace
