@@ -3,7 +3,9 @@
 // -fsanitize=fuzzer,address,undefined; run by .ci/steps/20-fuzz.sh.
 //
 // Input layout: 8 header bytes, then pixels.
-//   [0] width - 1 (1 .. 256: every tail of 16-, 32- and 64-lane kernels)
+//   [0] width - 1 (1 .. 256: every tail of 16-, 32- and 64-lane kernels), plus 1400 times
+//       bits 2-3 of [7] (rows up to 4456 pixels: several chunks of the x86 kernels' blocks,
+//       2048 pixels for AVX2 and 4096 for AVX-512)
 //   [1] height - 1, modulo 48
 //   [2] stride padding (0 .. 255 bytes past the width, filled from the input: must not matter)
 //   [3] pattern, comparison, score, NMS (packed: 3 + 1 + 2 + 2 bits, out-of-range values
@@ -11,7 +13,8 @@
 //   [4] threshold
 //   [5] output capacity (0 = the vector overload; else the buffer API with that capacity)
 //   [6] band split row for detect_rows (0 = whole image)
-//   [7] content transform: 0 raw bytes, 1 two-level (0/255), 2 low contrast, 3 quantised
+//   [7] bits 0-1, content transform: 0 raw bytes, 1 two-level (0/255), 2 low contrast,
+//       3 quantised; bits 2-3, the width's multiple of 1400 (above)
 // The pixels are the remaining bytes, repeated cyclically to fill the image. The image is
 // an exactly sized heap block starting at its first pixel, so AddressSanitizer sees any read
 // before the first or after the last pixel.
@@ -50,7 +53,7 @@ bool same(const Keypoint* a, std::size_t na, const std::vector<Keypoint>& b, std
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* input, std::size_t size) {
   if (size < 9) return 0;
-  const int w = 1 + input[0];
+  const int w = 1 + input[0] + 1400 * ((input[7] >> 2) & 3);
   const int h = 1 + input[1] % 48;
   const std::ptrdiff_t stride = w + input[2];
   fastcorner::Options o;
