@@ -9,6 +9,14 @@
 namespace fastcorner_bench {
 namespace {
 
+#if defined(__SSE2__)
+// 16 zero bytes, then 16 0xff: from offset t, a mask that keeps the last t of 16 bytes
+alignas(16) const std::uint8_t kKeepLast16[32] = {0,    0,    0,    0,    0,    0,    0,    0,
+                                                  0,    0,    0,    0,    0,    0,    0,    0,
+                                                  0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff,
+                                                  0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff};
+#endif
+
 std::uint64_t sum_pixels_baseline(const std::uint8_t* data, int width, int height,
                                   std::ptrdiff_t stride) {
   std::uint64_t total = 0;
@@ -22,6 +30,14 @@ std::uint64_t sum_pixels_baseline(const std::uint8_t* data, int width, int heigh
 #if defined(__SSE2__)
     for (; x + 16 <= width; x += 16)
       acc = _mm_add_epi64(acc, _mm_sad_epu8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(row + x)), zero));
+    // the last width % 16 bytes from one load that ends at the row's end, the bytes already
+    // counted masked out (as in the AVX2 reader)
+    if (width - x > 0 && width >= 16) {
+      const __m128i last = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + width - 16));
+      const __m128i keep = _mm_loadu_si128(reinterpret_cast<const __m128i*>(kKeepLast16 + (width - x)));
+      acc = _mm_add_epi64(acc, _mm_sad_epu8(_mm_and_si128(last, keep), zero));
+      x = width;
+    }
 #endif
     for (; x < width; ++x) total += row[x];
   }

@@ -8,6 +8,23 @@
 namespace fastcorner_bench {
 namespace avx2 {
 
+namespace {
+// 64 zero bytes, then 64 0xff: from offset t, a mask that keeps the last t of 64 bytes
+alignas(64) const std::uint8_t kKeepLast[128] = {
+    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,
+    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,
+    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,
+    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,
+    0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff,
+    0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff,
+    0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff,
+    0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff};
+__m256i load(const std::uint8_t* p) { return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)); }
+}  // namespace
+
+// A row's last width % 64 bytes come from one more pair of loads that ends at the row's end,
+// the bytes already counted masked out (byte by byte, they made an 800-pixel row slower to
+// read than an 832-pixel one: a review session, twenty-fifth session).
 std::uint64_t sum_pixels(const std::uint8_t* data, int width, int height, std::ptrdiff_t stride) {
   const __m256i zero = _mm256_setzero_si256();
   __m256i acc0 = _mm256_setzero_si256(), acc1 = _mm256_setzero_si256();
@@ -16,12 +33,18 @@ std::uint64_t sum_pixels(const std::uint8_t* data, int width, int height, std::p
     const std::uint8_t* row = data + y * stride;
     int x = 0;
     for (; x + 64 <= width; x += 64) {
-      const __m256i a = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(row + x));
-      const __m256i b = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(row + x + 32));
+      acc0 = _mm256_add_epi64(acc0, _mm256_sad_epu8(load(row + x), zero));
+      acc1 = _mm256_add_epi64(acc1, _mm256_sad_epu8(load(row + x + 32), zero));
+    }
+    const int left = width - x;
+    if (left > 0 && width >= 64) {
+      const __m256i a = _mm256_and_si256(load(row + width - 64), load(kKeepLast + left));
+      const __m256i b = _mm256_and_si256(load(row + width - 32), load(kKeepLast + left + 32));
       acc0 = _mm256_add_epi64(acc0, _mm256_sad_epu8(a, zero));
       acc1 = _mm256_add_epi64(acc1, _mm256_sad_epu8(b, zero));
+    } else {
+      for (; x < width; ++x) tail += row[x];
     }
-    for (; x < width; ++x) tail += row[x];
   }
   alignas(32) std::uint64_t lanes[4];
   _mm256_store_si256(reinterpret_cast<__m256i*>(lanes), _mm256_add_epi64(acc0, acc1));

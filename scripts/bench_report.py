@@ -14,6 +14,7 @@ where the keypoints were identical, and a mismatch otherwise.
 import argparse
 import html
 import json
+import math
 import os
 import re
 import subprocess
@@ -59,6 +60,13 @@ def fmt(value, digits=2):
     return f"{value:.{digits}f}"
 
 
+def down(value, digits=2):
+    """A ratio to `digits` decimals, rounded down, where it is read against a bar: a
+    speed-up of 1.797 against 1.8 prints as 1.79, not as 1.80."""
+    scale = 10 ** digits
+    return f"{math.floor(value * scale + 1e-9) / scale:.{digits}f}"
+
+
 def ratio_cell(row):
     if "cv_ms" not in row:
         return "-"
@@ -95,6 +103,11 @@ def thread_table(rows):
             f"{fmt(r.get('ms_2t'), 3)} | {r['speedup']:.2f}x | {fmt(r.get('ms_spawned'), 3)} | "
             f"{fmt(r.get('speedup_spawned'))}x | {'yes' if r.get('identical') == 1 else '**no**'} |"
         )
+    speedups = [r["speedup"] for r in rows if "speedup" in r]
+    if speedups:
+        lines += ["", f"Two threads against one: geomean {down(geomean(speedups))}x, lowest "
+                  f"{down(min(speedups))}x; {sum(v >= 1.8 for v in speedups)} of {len(speedups)} "
+                  f"frames at 1.8x or more (from the unrounded ratios)."]
     return lines
 
 
@@ -211,16 +224,28 @@ def bars_table(matrix, baseline):
     for k in kernels:
         cells = []
         for pattern, key in (("9_16", "speedup"), ("7_12", "time_ratio"), ("5_8", "time_ratio")):
-            values = [r[key] for r in rows if r["parts"][1] == k and r["parts"][2] == pattern and key in r]
+            cases = [r for r in rows if r["parts"][1] == k and r["parts"][2] == pattern]
+            values = [r[key] for r in cases if key in r]
             g = geomean(values)
-            cells.append(f"{g:.2f}x ({min(values):.2f}x)" if g else "-")
+            cell = f"{down(g)}x ({down(min(values))}x)" if g else "-"
+            # 9_16's speed-up exists only where the keypoints equal cv::FAST's: a frame that
+            # differs is left out of the geomean, and said so here
+            if key == "speedup" and len(values) < len(cases):
+                cell += f", **{len(cases) - len(values)} of {len(cases)} frames differ from cv::FAST**"
+            cells.append(cell)
         g = geomean(vs_avx2_of(k))
-        cells.append(f"{g:.2f}" if g else "-")
+        cells.append(down(g) if g else "-")
         lines.append(f"| {k} | " + " | ".join(cells) + " |")
-    base = [r["speedup"] for r in baseline if frames(r["parts"][3]) and "speedup" in r]
+    n_frames = len({(r["parts"][4], r["parts"][5]) for r in rows})
+    lines += ["", f"Each cell is over the {n_frames} frames (the photographs at their own size and "
+              "at 1920x1080); ratios are rounded down."]
+    base_cases = [r for r in baseline if frames(r["parts"][3])]
+    base = [r["speedup"] for r in base_cases if "speedup" in r]
     if base:
+        differ = len(base_cases) - len(base)
         lines += ["", f"sse2 vs cv::FAST's SSE2 path (setUseOptimized(false)), 9_16: geomean "
-                  f"{geomean(base):.2f}x, worst {min(base):.2f}x over {len(base)} frames."]
+                  f"{down(geomean(base))}x, worst {down(min(base))}x over {len(base)} frames"
+                  + (f" (**{differ} more differ from cv::FAST**)." if differ else ".")]
     return lines
 
 

@@ -113,9 +113,9 @@ TEST_P(ValidationTest, SizesWhoseProductOverflows) {
 // 640-byte buffer (a review session's report, twenty-fifth session). One row, so that an
 // image that passes has nothing to test and is never read.
 TEST_P(ValidationTest, WidthsTheWorkingRowsCannotHold) {
-  expect_error({noise.pixels, INT_MAX - 127, 1, INT_MAX - 127}, opts(), Status::size_overflow);
+  expect_error({noise.pixels, INT_MAX - 8191, 1, INT_MAX - 8191}, opts(), Status::size_overflow);
   expect_error({noise.pixels, INT_MAX, 1, INT_MAX}, opts(), Status::size_overflow);
-  for (const int width : {40000000, 226050944, INT_MAX - 128}) {
+  for (const int width : {40000000, 226050944, INT_MAX - 8192}) {
     const fastcorner::ImageView view{noise.pixels, width, 1, width};
     if (sizeof(std::ptrdiff_t) == 4) {
       expect_error(view, opts(), Status::size_overflow);

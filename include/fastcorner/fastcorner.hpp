@@ -53,7 +53,8 @@ enum class Status : int {
   null_data,            // data is null but the image is not empty
   negative_size,        // width or height < 0
   stride_too_small,     // stride < width
-  size_overflow,        // stride * height does not fit in memory addresses
+  size_overflow,        // stride * height, or the detector's rows of this width, do not fit in
+                        // memory addresses (width at most INT_MAX - 8192)
   unknown_pattern,      // pattern value out of range
   threshold_out_of_range,
   invalid_options,      // an option value out of range or an invalid combination

@@ -34,9 +34,7 @@ struct BufferSink {
   Keypoint* out;
   std::size_t capacity;
   std::size_t found = 0;
-  void begin() {}
   bool ran_out_of_memory() const { return false; }
-  void finish() {}
   std::size_t room() const { return found < capacity ? capacity - found : 0; }
   // Those past the capacity are only counted.
   void push(const Keypoint* kps, int n) {
@@ -60,9 +58,7 @@ struct ListSink {
   std::size_t cap;
   std::size_t found = 0;
   bool failed = false;
-  void begin() {}
   bool ran_out_of_memory() const { return failed; }
-  void finish() {}
   void push(const Keypoint* kps, int n) {
     const std::size_t kept = std::min(static_cast<std::size_t>(n), found < cap ? cap - found : 0);
     if (!failed && kept != 0 && !append(*list, kps, kept)) failed = true;
@@ -288,13 +284,11 @@ Result detect_with(Workspace& ws, const ImageView& image, const Options& options
     return result;
   }
   result.kernel = kernel->name;
-  sink.begin();
   result.status = run_rows(ws, *kernel, image, options, y_begin, y_end, sink);
   if (result.status == Status::out_of_memory) {
     result.message = "could not allocate the working buffers for this image size";
     return result;
   }
-  if (!sink.ran_out_of_memory()) sink.finish();
   if (sink.ran_out_of_memory()) {
     result.status = Status::out_of_memory;
     result.message = "could not allocate memory for the keypoints";

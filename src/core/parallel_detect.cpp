@@ -66,15 +66,16 @@ namespace {
 void run_bands(void* context, int participant) {
   FrameJob& job = *static_cast<FrameJob*>(context);
   ParallelState& state = *job.state;
-  Workspace& ws = participant == 0 ? *job.caller_workspace : state.helper_workspaces[participant - 1];
+  Workspace& ws =
+      participant == 0 ? *job.caller_workspace : state.helper_workspaces[participant - 1];
   std::vector<Keypoint>& list = state.thread_points[participant];
   for (;;) {
     const int band = job.next_band.fetch_add(1, std::memory_order_relaxed);
     if (band >= job.bands) return;
     state.band_thread[band] = participant;
     state.band_begin[band] = list.size();
-    state.band_results[band] = detect_rows_appending(ws, *job.image, *job.options, state.band_bounds[band],
-                                                     state.band_bounds[band + 1], list, job.cap);
+    state.band_results[band] = detect_rows_appending(
+        ws, *job.image, *job.options, state.band_bounds[band], state.band_bounds[band + 1], list, job.cap);
   }
 }
 
@@ -149,7 +150,8 @@ Result detect_parallel(ParallelState& state, Workspace& caller_workspace,
 
   // The vector form keeps every keypoint, the buffer form the first `capacity` of each band
   // (enough for the first `capacity` of the frame).
-  FrameJob job{&state, &caller_workspace, &image, &options, out_vector != nullptr ? SIZE_MAX : capacity, bands};
+  const std::size_t band_cap = out_vector != nullptr ? SIZE_MAX : capacity;
+  FrameJob job{&state, &caller_workspace, &image, &options, band_cap, bands};
   state.pool.run(participants, &run_bands, &job);
   equalize_workspaces(state, caller_workspace, participants);
 
@@ -168,7 +170,9 @@ Result detect_parallel(ParallelState& state, Workspace& caller_workspace,
   // optimisation: the next frame's lists grow as they need).
   state.most_stored = std::max(state.most_stored, stored);
   for (int p = 0; p < participants; ++p) reserve(state.thread_points[p], state.most_stored);
-  auto band_points = [&](int b) { return state.thread_points[state.band_thread[b]].data() + state.band_begin[b]; };
+  auto band_points = [&](int b) {
+    return state.thread_points[state.band_thread[b]].data() + state.band_begin[b];
+  };
 
   if (out_vector != nullptr) {
     // room for all of them first: if there is none, the caller's vector is as it was
@@ -179,7 +183,8 @@ Result detect_parallel(ParallelState& state, Workspace& caller_workspace,
     }
     out_vector->clear();
     for (int b = 0; b < bands; ++b)  // within the capacity: allocates nothing
-      out_vector->insert(out_vector->end(), band_points(b), band_points(b) + state.band_results[b].written);
+      out_vector->insert(out_vector->end(), band_points(b),
+                         band_points(b) + state.band_results[b].written);
     result.found = result.written = found;
     return result;
   }

@@ -20,8 +20,8 @@ namespace detail {
 // Everything a Detector keeps for threaded frames, so that a warmed-up Detector allocates
 // nothing per frame: the pool, a workspace per helper and a keypoint list per thread. Each
 // thread appends the keypoints of the bands it takes to its own list (at most the output's
-// capacity per band), and band b's are band_count[b] keypoints from band_begin[b] of
-// thread band_thread[b]'s list. After a frame every list is reserved to the most keypoints
+// capacity per band), and band b's are band_results[b].written keypoints from band_begin[b]
+// of thread band_thread[b]'s list. After a frame every list is reserved to the most keypoints
 // a frame has stored, so that a frame no larger than one seen allocates nothing however
 // its keypoints fall among the bands and the threads (per-band lists grew whenever a band
 // held more than it ever had: twenty-fifth session).

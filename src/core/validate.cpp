@@ -22,11 +22,12 @@ Check validate_image(const ImageView& image) noexcept {
     if (image.stride > 0 && static_cast<std::ptrdiff_t>(image.height - 1) > (max - image.width) / image.stride)
       return {Status::size_overflow, "image stride * height overflows the address space"};
   }
-  // The detector's rows are padded to 64 pixels and its x loops step past the width by up to
-  // 64, in int; its working rows (kMapRows of bytes and 16-bit scores) must be addressable,
-  // which on a 32-bit system bounds the width at about 37 million pixels.
-  if (image.width > std::numeric_limits<int>::max() - 128)
-    return {Status::size_overflow, "image width is too large (at most INT_MAX - 128)"};
+  // The detector's rows are padded to 64 pixels and its x loops, in int, step past the width
+  // by up to a span of the NMS (kSuppressSpan, 2048) or a chunk of a kernel's blocks (4096);
+  // its working rows (kMapRows of bytes and 16-bit scores) must be addressable, which on a
+  // 32-bit system bounds the width at about 37 million pixels.
+  if (image.width > std::numeric_limits<int>::max() - 8192)
+    return {Status::size_overflow, "image width is too large (at most INT_MAX - 8192)"};
   constexpr std::ptrdiff_t kWorkingBytesPerColumn = kMapRows * (1 + 2);
   if (static_cast<std::ptrdiff_t>(image.width) + 128 >
       (std::numeric_limits<std::ptrdiff_t>::max() - 1024) / kWorkingBytesPerColumn)
