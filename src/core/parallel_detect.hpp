@@ -1,7 +1,8 @@
 // Detection of one frame by several threads: the frame's rows are cut into bands, the
 // threads of the Detector's pool take bands one at a time, every band runs the ordinary
-// single-threaded band driver (with the halo rows its NMS needs) into its own keypoint
-// list, and the lists are concatenated in band order. The output is therefore exactly
+// single-threaded band driver (with the halo rows its NMS needs) into the keypoint list of
+// the thread that runs it, and the bands' stretches of those lists are concatenated in
+// band order. The output is therefore exactly
 // that of one thread: the band driver's contract is that concatenating the bands of a
 // partition of the rows gives detect()'s output.
 #ifndef FASTCORNER_SRC_CORE_PARALLEL_DETECT_HPP
