@@ -240,6 +240,38 @@ static void test_kernels(fc_detector* det) {
   CHECK(fc_detect(det, &img, &o, out, CAP, &r) == FC_OK);
 }
 
+/* fc_options.threads: a negative count is an error with nothing written; four threads
+ * give one thread's keypoints (on a frame big enough for the detector to use them). Until
+ * the twenty-fifth session no C call set the field, so a C API that dropped it passed. */
+enum { BW = 640, BH = 480, BCAP = 1 << 16 };
+static uint8_t big[BW * BH];
+static fc_keypoint one_thread[BCAP], four_threads[BCAP];
+
+static void test_threads(fc_detector* det) {
+  fc_image img;
+  fc_options o = fc_default_options();
+  fc_result r1, r4;
+  uint32_t s = 12345;
+  size_t i;
+  for (i = 0; i < sizeof big; ++i) {
+    s = s * 1103515245u + 12345u;
+    big[i] = (uint8_t)(s >> 24);
+  }
+  img.data = big;
+  img.width = BW;
+  img.height = BH;
+  img.stride = BW;
+  o.threads = -1;
+  expect_error(det, &img, &o, FC_INVALID_OPTIONS);
+  o.threads = 1;
+  CHECK(fc_detect(det, &img, &o, one_thread, BCAP, &r1) == FC_OK);
+  CHECK(r1.found > 1000 && r1.written == r1.found);
+  o.threads = 4;
+  CHECK(fc_detect(det, &img, &o, four_threads, BCAP, &r4) == FC_OK);
+  CHECK(r4.found == r1.found && r4.written == r1.written);
+  CHECK(memcmp(one_thread, four_threads, r1.written * sizeof(fc_keypoint)) == 0);
+}
+
 int main(void) {
   fc_detector* det = fc_detector_create();
   fc_detector* other;
@@ -250,6 +282,7 @@ int main(void) {
   test_truncation(det);
   test_errors(det);
   test_kernels(det);
+  test_threads(det);
   /* A second detector lives alongside the first. */
   other = fc_detector_create();
   CHECK(other != NULL);

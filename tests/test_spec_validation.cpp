@@ -35,9 +35,16 @@ void expect_error(const ImageView& image, const Options& o, Status want, Keypoin
     EXPECT_EQ(k.y, kSentinel.y);
     EXPECT_EQ(k.score, kSentinel.score);
   }
-  // The row-band API validates the same way.
+  // The row-band API validates the same way, and writes nothing either.
+  for (Keypoint& k : buffer) k = kSentinel;
   const Result rows = detector.detect_rows(image, o, 0, image.height > 0 ? image.height : 0, out, capacity);
-  EXPECT_EQ(rows.status, want);
+  EXPECT_EQ(rows.status, want) << "detect_rows: got " << fastcorner::status_name(rows.status);
+  ASSERT_NE(rows.message, nullptr);
+  EXPECT_GT(std::strlen(rows.message), 0u) << "detect_rows: an error needs a message";
+  EXPECT_EQ(rows.written, 0u);
+  EXPECT_EQ(rows.found, 0u);
+  for (const Keypoint& k : buffer)
+    EXPECT_TRUE(k.x == kSentinel.x && k.y == kSentinel.y && k.score == kSentinel.score) << "detect_rows wrote";
 }
 
 // An image full of corners, so that any write on error would be visible.
@@ -173,14 +180,14 @@ TEST(DetectorMoves, BothSidesKeepWorking) {
       got.clear();
       const Result r = d->detect(view, o, got);
       ASSERT_TRUE(r.ok()) << r.message;
-      EXPECT_EQ(got.size(), expected.size());
+      EXPECT_TRUE(same(got, expected));
     }
     fastcorner::Detector c;
     c = std::move(b);
     for (fastcorner::Detector* d : {&b, &c}) {
       got.clear();
       ASSERT_TRUE(d->detect(view, o, got).ok());
-      EXPECT_EQ(got.size(), expected.size());
+      EXPECT_TRUE(same(got, expected));
     }
   }
 }
@@ -268,13 +275,16 @@ TEST_P(ValidationTest, RowRangeOutOfTheImage) {
 
 TEST_P(ValidationTest, VectorOverloadReportsTheSameErrors) {
   fastcorner::Detector detector;
-  std::vector<Keypoint> out;
+  // a vector that already holds keypoints, so that "left as it was" differs from "cleared"
+  const std::vector<Keypoint> before(3, Keypoint{5, 6, 7});
+  std::vector<Keypoint> out = before;
   EXPECT_EQ(detector.detect({nullptr, 4, 4, 4}, opts(), out).status, Status::null_data);
-  EXPECT_TRUE(out.empty());
+  EXPECT_TRUE(same(out, before));
   Options o = opts();
   o.threshold = 300;
   EXPECT_EQ(detector.detect(noise.view(), o, out).status, Status::threshold_out_of_range);
   EXPECT_EQ(detector.detect(noise.view(), o, out).written, 0u);
+  EXPECT_TRUE(same(out, before));
 }
 
 SPEC_INSTANTIATE_FOR_ALL_KERNELS(ValidationTest);

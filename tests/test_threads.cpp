@@ -19,6 +19,7 @@
 #include <new>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "src/core/parallel_detect.hpp"
@@ -116,10 +117,20 @@ void expect_same_for_thread_counts(const fastcorner::ImageView& view, Options o,
   std::vector<Keypoint> want;
   const fastcorner::Result r1 = single.detect(view, o, want);
   ASSERT_EQ(r1.status, fastcorner::Status::ok) << what << ": " << r1.message;
+  // Each frame must really run on the threads asked for: a plan that ignored them would pass
+  // every comparison below (a review session's mutant, twenty-fifth session).
+  (void)fastcorner::detail::take_last_frame_threads();
+  auto expect_threads = [&](int n, const char* api) {
+    const int asked = n == 0 ? static_cast<int>(std::thread::hardware_concurrency()) : n;
+    const int ran = fastcorner::detail::take_last_frame_threads();
+    if (asked > 1) EXPECT_GE(ran, 2) << what << " threads=" << n << " (" << api << ")";
+    else EXPECT_EQ(ran, 0) << what << " threads=" << n << " (" << api << "): one thread asked";
+  };
   for (int n : thread_counts) {
     o.threads = n;
     std::vector<Keypoint> got;
     const fastcorner::Result rv = reused.for_vector.detect(view, o, got);
+    expect_threads(n, "vector API");
     ASSERT_EQ(rv.status, fastcorner::Status::ok) << what << " threads=" << n << ": " << rv.message;
     ASSERT_EQ(rv.found, want.size()) << what << " threads=" << n;
     ASSERT_EQ(rv.written, want.size()) << what << " threads=" << n;
@@ -128,6 +139,7 @@ void expect_same_for_thread_counts(const fastcorner::ImageView& view, Options o,
 
     std::vector<Keypoint> buffer(want.size() + 3, Keypoint{-1, -1, -1});
     const fastcorner::Result rb = reused.for_buffer.detect(view, o, buffer.data(), buffer.size());
+    expect_threads(n, "buffer API");
     ASSERT_EQ(rb.status, fastcorner::Status::ok) << what << " threads=" << n << ": " << rb.message;
     ASSERT_EQ(rb.found, want.size()) << what << " threads=" << n;
     ASSERT_EQ(rb.written, want.size()) << what << " threads=" << n;
@@ -320,9 +332,12 @@ TEST_P(Threads, ErrorsAreReportedAsWithOneThreadAndWriteNothing) {
   EXPECT_EQ(r.status, fastcorner::Status::threshold_out_of_range);
   EXPECT_EQ(k.x, -1);
   std::vector<Keypoint> untouched(3, Keypoint{5, 5, 5});
-  r = det.detect({pixels.data(), 64, 64, 63}, with_kernel(Options{}), untouched);
+  Options threaded = with_kernel(Options{});
+  threaded.threads = 4;  // the threaded vector form (with one thread this tested another path)
+  r = det.detect({pixels.data(), 64, 64, 63}, threaded, untouched);
   EXPECT_EQ(r.status, fastcorner::Status::stride_too_small);
-  EXPECT_EQ(untouched.size(), 3u);
+  ASSERT_EQ(untouched.size(), 3u);
+  for (const Keypoint& k : untouched) EXPECT_TRUE(k.x == 5 && k.y == 5 && k.score == 5) << "the vector was changed";
   Options good = with_kernel(Options{});
   good.threads = 3;
   r = det.detect({pixels.data(), 64, 64, 64}, good, nullptr, 5);
@@ -420,7 +435,7 @@ TEST(ThreadedFrames, MoveAssignmentReleasesTheTargetsHelpers) {
   EXPECT_EQ(threads_now(), before - 1) << "the target's helper thread is gone";
   for (fastcorner::Detector* d : {&source, &target}) {
     ASSERT_TRUE(d->detect(view, o, got).ok());
-    EXPECT_EQ(got.size(), expected.size());
+    EXPECT_EQ(first_difference(got, expected), "");
   }
 }
 

@@ -26,6 +26,7 @@ namespace {
 // measured optimum (docs/threads.md).
 constexpr long long kMinPixelsPerThread = 128 * 1024;
 std::atomic<long long> min_pixels_per_thread{kMinPixelsPerThread};
+std::atomic<int> last_frame_threads{0};  // take_last_frame_threads (tests)
 // Guided bands: each band takes 1 / (kGuidedShare x threads) of the rows not yet given out,
 // but at least kMinBandRows. Big bands first keep the count (and the two halo rows every
 // band classifies again for its NMS) low; the small ones at the end let the threads finish
@@ -110,6 +111,10 @@ int plan_participants(const ImageView& image, const Options& options) noexcept {
   return most <= 1 ? 1 : static_cast<int>(std::min<long long>(threads, most));
 }
 
+int take_last_frame_threads() noexcept {
+  return last_frame_threads.exchange(0, std::memory_order_relaxed);
+}
+
 void set_min_pixels_per_thread(long long pixels) noexcept {
   min_pixels_per_thread.store(pixels < 0 ? kMinPixelsPerThread : pixels,
                               std::memory_order_relaxed);
@@ -153,6 +158,7 @@ Result detect_parallel(ParallelState& state, Workspace& caller_workspace,
   const std::size_t band_cap = out_vector != nullptr ? SIZE_MAX : capacity;
   FrameJob job{&state, &caller_workspace, &image, &options, band_cap, bands};
   state.pool.run(participants, &run_bands, &job);
+  last_frame_threads.store(participants, std::memory_order_relaxed);
   equalize_workspaces(state, caller_workspace, participants);
 
   std::size_t found = 0, stored = 0;

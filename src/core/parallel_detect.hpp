@@ -53,6 +53,9 @@ int plan_bands(int height, int participants, std::vector<int>& bounds);
 // every frame use options.threads (even a 1x1 image, with empty bands); < 0 restores the
 // default.
 void set_min_pixels_per_thread(long long pixels) noexcept;
+// Tests only: how many threads the last threaded frame ran on (0 if none since the last
+// call), so that a test that asks for threads can check it got them.
+int take_last_frame_threads() noexcept;
 
 // Defined in detector.cpp: the keypoints of detect() whose row lies in [y_begin, y_end),
 // validated like detect(), appended to `list`: at most `cap` of them, the first in raster
