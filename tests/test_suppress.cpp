@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "dispatch/kernels.hpp"
@@ -139,6 +140,41 @@ TEST(SuppressStrict, TheKernelsOwnVersionsEqualTheRule) {
 // pattern, widths from narrower than a block to three words of marks (and either side of
 // one word's 4096 pixels), odd strides and base offsets. The words past the band start set
 // and must stay so: a kernel writes its own rows' marks only.
+// Classifies all of `img` with kernel k and checks its marks row by row against the map it
+// wrote; the words past the band start set and must stay so.
+void expect_exact_marks(const fastcorner::detail::KernelEntry& k, const fctest::OwnedImage& img,
+                        int pattern, int t_strict, const std::string& what) {
+  fastcorner::detail::BandJob job;
+  fastcorner::detail::set_job_geometry(static_cast<fastcorner::Pattern>(pattern), img.stride, job);
+  const int w = img.width, h = img.height;
+  if (h < 2 * job.radius + 1 || w < 2 * job.radius + 1) return;
+  job.image = img.data();
+  job.stride = img.stride;
+  job.width = w;
+  job.height = h;
+  job.t_strict = t_strict;
+  job.y_begin = job.radius;
+  job.y_end = h - job.radius;
+  const int rows = job.y_end - job.y_begin;
+  const std::ptrdiff_t map_stride = (w + 63) & ~63, words = map_stride / 64 / 64 + 1;
+  std::vector<std::uint8_t> map(rows * map_stride, 0);
+  std::vector<std::uint64_t> marks((rows + 2) * words, ~std::uint64_t{0});
+  std::fill(marks.begin(), marks.begin() + rows * words, 0);  // the band's, cleared
+  job.strength = map.data();
+  job.strength_stride = map_stride;
+  job.nonzero_steps = marks.data();
+  job.steps_stride = words;
+  k.classify(job);
+  for (int y = 0; y < rows; ++y) {
+    const std::vector<std::uint64_t> want = marks_of(map.data() + y * map_stride, static_cast<int>(map_stride));
+    const std::vector<std::uint64_t> got(marks.begin() + y * words, marks.begin() + (y + 1) * words);
+    ASSERT_EQ(got, want) << k.name << " " << what << ", " << w << "x" << h << ", pattern " << pattern
+                         << ", row " << y;
+  }
+  for (std::size_t j = rows * words; j < marks.size(); ++j)
+    ASSERT_EQ(marks[j], ~std::uint64_t{0}) << k.name << " wrote marks past its band, " << what;
+}
+
 TEST(SuppressStrict, TheKernelsOwnMarksAreExact) {
   int kernels = 0;
   for (std::size_t i = 0; i < fastcorner::detail::registry_size(); ++i) {
@@ -156,35 +192,23 @@ TEST(SuppressStrict, TheKernelsOwnMarksAreExact) {
       const int h = 3 + static_cast<int>(rng() % 14);
       fctest::OwnedImage img = fctest::make_image(w, h, w + static_cast<int>(rng() % 3), rng() % 64);
       fctest::fill(img, static_cast<fctest::Content>(rng() % static_cast<int>(fctest::Content::count)), rng);
-      fastcorner::detail::BandJob job;
-      fastcorner::detail::set_job_geometry(static_cast<fastcorner::Pattern>(pattern), img.stride, job);
-      if (h < 2 * job.radius + 1 || w < 2 * job.radius + 1) continue;
-      job.image = img.data();
-      job.stride = img.stride;
-      job.width = w;
-      job.height = h;
-      job.t_strict = static_cast<int>(rng() % 60);
-      job.y_begin = job.radius;
-      job.y_end = h - job.radius;
-      const int rows = job.y_end - job.y_begin;
-      const std::ptrdiff_t map_stride = (w + 63) & ~63, words = map_stride / 64 / 64 + 1;
-      std::vector<std::uint8_t> map(rows * map_stride, 0);
-      std::vector<std::uint64_t> marks((rows + 2) * words, ~std::uint64_t{0});
-      std::fill(marks.begin(), marks.begin() + rows * words, 0);  // the band's, cleared
-      job.strength = map.data();
-      job.strength_stride = map_stride;
-      job.nonzero_steps = marks.data();
-      job.steps_stride = words;
-      k.classify(job);
-      for (int y = 0; y < rows; ++y) {
-        const std::vector<std::uint64_t> want =
-            marks_of(map.data() + y * map_stride, static_cast<int>(map_stride));
-        const std::vector<std::uint64_t> got(marks.begin() + y * words, marks.begin() + (y + 1) * words);
-        ASSERT_EQ(got, want) << k.name << " round " << round << ", " << w << "x" << h
-                             << ", pattern " << pattern << ", row " << y;
+      const int t = static_cast<int>(rng() % 60);
+      expect_exact_marks(k, img, pattern, t, "round " + std::to_string(round));
+      if (HasFatalFailure()) return;
+    }
+    // One corner, at the last tested pixel of rows about a 64-pixel step wide: the only
+    // strength of its step, in the scratch the narrow rows are classified in (random
+    // content almost never isolates it; a mark that missed it passed the rounds above).
+    for (const int pattern : {0, 5}) {
+      const int r = pattern == 5 ? 1 : 3;
+      for (int w = 60; w <= 140; ++w) {
+        fctest::OwnedImage img = fctest::make_image(w, 2 * r + 3, w, 0);
+        for (int y = 0; y < img.height; ++y)
+          for (int x = 0; x < w; ++x) img.data()[y * img.stride + x] = 200;
+        img.data()[(r + 1) * img.stride + (w - r - 1)] = 0;
+        expect_exact_marks(k, img, pattern, 20, "one corner at x = width - r - 1");
+        if (HasFatalFailure()) return;
       }
-      for (std::size_t j = rows * words; j < marks.size(); ++j)
-        ASSERT_EQ(marks[j], ~std::uint64_t{0}) << k.name << " wrote marks past its band, round " << round;
     }
   }
   if (kernels == 0) GTEST_SKIP() << "no usable kernel that marks in this build and CPU";
