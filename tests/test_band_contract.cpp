@@ -37,7 +37,10 @@ class BandContractTest : public spec::KernelTest {};
 
 TEST_P(BandContractTest, WritesEveryPixelOfItsColumnsAndNothingElse) {
   const fastcorner::detail::KernelEntry* kernel = fastcorner::detail::find_kernel(GetParam().c_str());
-  const fastcorner::detail::KernelEntry* reference = fastcorner::detail::find_kernel("reference");
+  // the expected strengths: reference's, or for reference itself scalar's (which the random
+  // suites check against reference), so that no instance compares a kernel with itself
+  const fastcorner::detail::KernelEntry* reference =
+      fastcorner::detail::find_kernel(GetParam() == "reference" ? "scalar" : "reference");
   ASSERT_NE(kernel, nullptr);
   ASSERT_NE(reference, nullptr);
   std::mt19937 rng(4242);

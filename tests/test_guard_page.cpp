@@ -65,12 +65,14 @@ class GuardPageTest : public KernelTest {
         ASSERT_EQ(r.status, Status::ok) << r.message;
         // The expected output: the scalar kernel (itself checked against the reference by
         // the random equivalence test) on the tight copy, computed once per image for all
-        // kernels (each image has its own fixed seed).
-        static std::map<std::tuple<int, int, int, int>, std::vector<Keypoint>> expected_memo;
-        const auto key = std::make_tuple(width, height, static_cast<int>(c.pattern), i);
+        // kernels (each image has its own fixed seed); for scalar itself the reference's.
+        const bool is_scalar = std::string(kernel()) == "scalar";
+        const char* baseline = is_scalar ? "reference" : "scalar";
+        static std::map<std::tuple<int, int, int, int, bool>, std::vector<Keypoint>> expected_memo;
+        const auto key = std::make_tuple(width, height, static_cast<int>(c.pattern), i, is_scalar);
         auto it = expected_memo.find(key);
         if (it == expected_memo.end()) {
-          o.kernel = "scalar";
+          o.kernel = baseline;
           std::vector<Keypoint> want;
           EXPECT_TRUE(baseline_.detect(tight.view(), o, want).ok());
           it = expected_memo.emplace(key, want).first;
@@ -78,7 +80,7 @@ class GuardPageTest : public KernelTest {
         const std::vector<Keypoint>& want_ = it->second;
         ASSERT_TRUE(same(got_, want_)) << where << " " << c.name << " " << width << "x" << height
                                        << " stride " << stride << ": got " << got_.size()
-                                       << " keypoints, scalar on a copy " << want_.size();
+                                       << " keypoints, " << baseline << " on a copy " << want_.size();
       }
     }
   }
