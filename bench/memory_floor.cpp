@@ -7,15 +7,18 @@
 #endif
 
 namespace fastcorner_bench {
-namespace {
 
-#if defined(__SSE2__)
-// 16 zero bytes, then 16 0xff: from offset t, a mask that keeps the last t of 16 bytes
-alignas(16) const std::uint8_t kKeepLast16[32] = {0,    0,    0,    0,    0,    0,    0,    0,
-                                                  0,    0,    0,    0,    0,    0,    0,    0,
-                                                  0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff,
-                                                  0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff};
-#endif
+alignas(64) const std::uint8_t kKeepLast[128] = {
+    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,
+    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,
+    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,
+    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,
+    0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff,
+    0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff,
+    0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff,
+    0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff};
+
+namespace {
 
 std::uint64_t sum_pixels_baseline(const std::uint8_t* data, int width, int height,
                                   std::ptrdiff_t stride) {
@@ -34,7 +37,7 @@ std::uint64_t sum_pixels_baseline(const std::uint8_t* data, int width, int heigh
     // counted masked out (as in the AVX2 reader)
     if (width - x > 0 && width >= 16) {
       const __m128i last = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + width - 16));
-      const __m128i keep = _mm_loadu_si128(reinterpret_cast<const __m128i*>(kKeepLast16 + (width - x)));
+      const __m128i keep = _mm_loadu_si128(reinterpret_cast<const __m128i*>(kKeepLast + 48 + (width - x)));
       acc = _mm_add_epi64(acc, _mm_sad_epu8(_mm_and_si128(last, keep), zero));
       x = width;
     }

@@ -14,6 +14,11 @@ namespace fastcorner_bench {
 std::uint64_t sum_pixels(const std::uint8_t* data, int width, int height, std::ptrdiff_t stride);
 const char* floor_reader_name();
 
+// 64 zero bytes, then 64 0xff: the n bytes from offset 64 - n + t are a mask that keeps the
+// last t of n bytes (t <= n <= 64). The readers count a row's last width % n bytes with one
+// load of n bytes that ends at the row's end, the bytes already counted masked out.
+extern const std::uint8_t kKeepLast[128];
+
 namespace avx2 {
 std::uint64_t sum_pixels(const std::uint8_t* data, int width, int height, std::ptrdiff_t stride);
 }
