@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
@@ -430,9 +431,22 @@ TEST(ThreadedFrames, MoveAssignmentReleasesTheTargetsHelpers) {
   fastcorner::Detector source, target;
   ASSERT_TRUE(source.detect(view, o, got).ok());
   ASSERT_TRUE(target.detect(view, o, got).ok());
+  // A joined thread leaves /proc/self/task a moment after pthread_join returns (the kernel
+  // wakes the joiner before it reaps the task); under qemu-user the gap is wide enough to be
+  // seen, and an aarch64 CI run saw it. So the count is polled until it drops; the deadline
+  // only bounds the wait and measures no speed.
+  auto threads_once_at_most = [&](long wanted) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    long n = threads_now();
+    while (n > wanted && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      n = threads_now();
+    }
+    return n;
+  };
   const long before = threads_now();
   target = std::move(source);
-  EXPECT_EQ(threads_now(), before - 1) << "the target's helper thread is gone";
+  EXPECT_EQ(threads_once_at_most(before - 1), before - 1) << "the target's helper thread is gone";
   for (fastcorner::Detector* d : {&source, &target}) {
     ASSERT_TRUE(d->detect(view, o, got).ok());
     EXPECT_EQ(first_difference(got, expected), "");
