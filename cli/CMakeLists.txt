@@ -8,7 +8,7 @@ if(NOT FASTCORNER_STB_INCLUDE_DIR AND EXISTS /usr/include/stb/stb_image.h)
   set(FASTCORNER_STB_INCLUDE_DIR /usr/include/stb CACHE PATH "stb headers" FORCE)
 endif()
 
-add_library(fastcorner_imageio STATIC image_io.cpp stb_codec.cpp)
+add_library(fastcorner_imageio STATIC image_io.cpp staged_file.cpp stb_codec.cpp)
 target_include_directories(fastcorner_imageio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fastcorner_imageio PUBLIC fastcorner)
 target_compile_options(fastcorner_imageio PRIVATE -Wall -Wextra)

@@ -14,7 +14,8 @@ namespace fastcorner::cli {
 namespace {
 
 bool parse_int(const std::string& text, long min, long max, int& out) {
-  if (text.empty()) return false;
+  // digits with an optional minus, nothing else (strtol would also take blanks and a plus)
+  if (text.empty() || !(text[0] == '-' || (text[0] >= '0' && text[0] <= '9'))) return false;
   errno = 0;
   char* end = nullptr;
   long value = std::strtol(text.c_str(), &end, 10);
@@ -51,29 +52,42 @@ bool bad_value(const std::string& flag, const std::string& value, const char* ex
   return false;
 }
 
+// The options of detect that take a value.
+const char* const kValued[] = {"--pattern", "--threshold", "--comparison", "--score",
+                               "--nms",     "--kernel",    "--threads",    "--format",
+                               "--output",  "--overlay",   "--repeat"};
+bool takes_value(const std::string& flag) {
+  for (const char* k : kValued)
+    if (flag == k) return true;
+  return false;
+}
+
 bool parse_detect(int argc, char** argv, int first, DetectArguments& d, std::string& error) {
+  auto take_image = [&](const std::string& arg) {
+    if (arg.empty()) {
+      error = "empty IMAGE argument";
+      return false;
+    }
+    if (!d.image_path.empty()) {
+      error = "unexpected extra argument '" + arg + "' (one IMAGE only)";
+      return false;
+    }
+    d.image_path = arg;
+    return true;
+  };
   for (int i = first; i < argc; ++i) {
     std::string arg = argv[i];
     if (arg.size() < 2 || arg.compare(0, 2, "--") != 0 || arg == "--") {
       if (arg == "--") {  // everything after is a file name
-        for (++i; i < argc; ++i) {
-          if (!d.image_path.empty()) {
-            error = std::string("unexpected extra argument '") + argv[i] + "'";
-            return false;
-          }
-          d.image_path = argv[i];
-        }
+        for (++i; i < argc; ++i)
+          if (!take_image(argv[i])) return false;
         break;
       }
       if (arg.size() > 1 && arg[0] == '-') {
         error = "unknown option '" + arg + "'";
         return false;
       }
-      if (!d.image_path.empty()) {
-        error = "unexpected extra argument '" + arg + "' (one IMAGE only)";
-        return false;
-      }
-      d.image_path = arg;
+      if (!take_image(arg)) return false;
       continue;
     }
     std::string flag = arg, value;
@@ -92,12 +106,7 @@ bool parse_detect(int argc, char** argv, int first, DetectArguments& d, std::str
       d.quiet = true;
       continue;
     }
-    static const char* const kValued[] = {"--pattern", "--threshold", "--comparison", "--score",
-                                          "--nms",     "--kernel",    "--threads",    "--format",
-                                          "--output",  "--overlay",   "--repeat"};
-    bool known = false;
-    for (const char* k : kValued) known = known || flag == k;
-    if (!known) {
+    if (!takes_value(flag)) {
       error = "unknown option '" + flag + "'";
       return false;
     }
@@ -107,6 +116,12 @@ bool parse_detect(int argc, char** argv, int first, DetectArguments& d, std::str
         return false;
       }
       value = argv[++i];
+      // `--output --quiet` is a forgotten value, not a file named --quiet
+      if (value.size() > 2 && value.compare(0, 2, "--") == 0) {
+        error = "option " + flag + " needs a value, not the option '" + value + "' (write " + flag +
+                "=" + value + " to mean that value)";
+        return false;
+      }
     }
     Options& o = d.options;
     if (flag == "--pattern") {
@@ -242,6 +257,7 @@ bool parse_arguments(int argc, char** argv, Arguments& out, std::string& error) 
         return true;
       }
       if (std::strcmp(argv[i], "--") == 0) break;
+      if (takes_value(argv[i])) ++i;  // `--kernel -h` names a kernel; parse_detect judges it
     }
     return parse_detect(argc, argv, 2, out.detect, error);
   }

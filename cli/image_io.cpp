@@ -419,8 +419,12 @@ std::uint64_t read_be32(const std::uint8_t* b, std::size_t at) {
 // stb_image grows its buffer to a PNG chunk's declared length before it reads the chunk, so
 // a few bytes declaring a 2 GiB IDAT made it allocate 2 GiB (found by
 // tests/fuzz/fuzz_decode.cpp). Every chunk up to IEND must lie inside the file.
-bool png_chunks_fit(const std::uint8_t* b, std::size_t size, std::string& error) {
+// `transparency` is set when a tRNS chunk comes before the first IDAT: stb then adds an
+// alpha channel to gray and RGB images, which the decoder's size limit counts.
+bool png_chunks_fit(const std::uint8_t* b, std::size_t size, bool& transparency, std::string& error) {
   std::size_t at = 8;  // after the signature
+  bool before_data = true;
+  transparency = false;
   while (at + 8 <= size) {
     const std::uint64_t length = read_be32(b, at);
     if (length + 12 > size - at) {
@@ -429,6 +433,8 @@ bool png_chunks_fit(const std::uint8_t* b, std::size_t size, std::string& error)
       return false;
     }
     if (std::memcmp(b + at + 4, "IEND", 4) == 0) break;
+    if (std::memcmp(b + at + 4, "IDAT", 4) == 0) before_data = false;
+    if (before_data && std::memcmp(b + at + 4, "tRNS", 4) == 0) transparency = true;
     at += 12 + static_cast<std::size_t>(length);
   }
   return true;
@@ -439,19 +445,21 @@ bool decode_with_stb(const std::uint8_t* bytes, std::size_t size, Format format,
   const std::string name = format_name(format);
   if (format == Format::jpeg && !jpeg_segments_fit(bytes, size, error)) return false;
   if (format == Format::bmp && !bmp_raster_fits(bytes, size, error)) return false;
-  if (format == Format::png && !png_chunks_fit(bytes, size, error)) return false;
+  bool transparency = false;
+  if (format == Format::png && !png_chunks_fit(bytes, size, transparency, error)) return false;
   // PNG's size is at a fixed place (IHDR, bytes 16..23); check it here so the message gives
   // the dimensions (stb refuses such files too, but its info call loses the reason).
   if (format == Format::png && size >= 24 && std::memcmp(bytes + 12, "IHDR", 4) == 0) {
     const std::uint64_t w = read_be32(bytes, 16), h = read_be32(bytes, 20);
-    if (w != 0 && h != 0 && !size_is_acceptable(w, h, "PNG", error)) return false;
+    if (!size_is_acceptable(w, h, "PNG", error)) return false;
     // stb_image 2.27 sizes its buffers in int: the decoded samples (16-bit ones before it
     // reduces them; a palette expanded to RGBA) and each row's filter byte must fit, or its
     // length wraps and the failed allocation's message is another format's ("no SOI"): a
     // 16 x 16,776,998 16-bit RGBA PNG, 2 GiB of samples, from the fuzzer.
     if (size >= 26 && w != 0 && h != 0) {
       const unsigned depth = bytes[24], colour = bytes[25];
-      const std::uint64_t channels = colour == 2 ? 3 : colour == 3 || colour == 6 ? 4 : colour == 4 ? 2 : 1;
+      const std::uint64_t channels = (colour == 2 ? 3 : colour == 3 || colour == 6 ? 4 : colour == 4 ? 2 : 1) +
+                                     (transparency && (colour == 0 || colour == 2) ? 1 : 0);
       const std::uint64_t samples = w * h * channels * (depth == 16 ? 2 : 1) + h;
       if (samples > 0x7fffffff) {
         error = "PNG dimensions are too large for the decoder (" + to_text(w) + "x" + to_text(h) +
@@ -517,23 +525,10 @@ bool decode_with_stb(const std::uint8_t* bytes, std::size_t size, Format format,
   return true;
 }
 
-// Writes through a temporary file next to the destination; for existing non-regular
-// destinations (/dev/stdout, a pipe) there is nothing to replace, so it writes directly.
-bool write_all(int fd, const std::uint8_t* bytes, std::size_t size) {
-  while (size > 0) {
-    ssize_t n = ::write(fd, bytes, size);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      return false;
-    }
-    bytes += n;
-    size -= static_cast<std::size_t>(n);
-  }
-  return true;
-}
-
-bool encode_and_write_png(const std::string& path, const std::uint8_t* pixels, int width,
-                          int height, std::ptrdiff_t stride, int channels, std::string& error) {
+// Encodes a PNG and stages it in `file`.
+bool encode_and_stage_png(StagedFile& file, const std::string& path, const std::uint8_t* pixels,
+                          int width, int height, std::ptrdiff_t stride, int channels,
+                          std::string& error) {
   if (!pixels || width <= 0 || height <= 0) {
     error = "cannot write an empty image";
     return false;
@@ -541,7 +536,7 @@ bool encode_and_write_png(const std::string& path, const std::uint8_t* pixels, i
   std::size_t encoded_size = 0;
   std::uint8_t* encoded = stb::encode_png(pixels, width, height, stride, channels, encoded_size, error);
   if (!encoded) return false;
-  bool ok = write_file_atomic(path, encoded, encoded_size, error);
+  bool ok = file.stage(path, encoded, encoded_size, error);
   std::free(encoded);
   return ok;
 }
@@ -601,60 +596,6 @@ bool load_gray(const std::string& path, GrayImage& out, std::string& error) noex
   return decode_gray(file.data.get(), file.size, out, error);
 }
 
-bool write_file_atomic(const std::string& path, const void* bytes, std::size_t size,
-                       std::string& error) noexcept {
-  const auto* data = static_cast<const std::uint8_t*>(bytes);
-  struct stat info;
-  if (::stat(path.c_str(), &info) == 0) {
-    if (S_ISDIR(info.st_mode)) {
-      error = "is a directory";
-      return false;
-    }
-    if (!S_ISREG(info.st_mode)) {
-      int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
-      if (fd < 0) {
-        error = errno_reason(errno);
-        return false;
-      }
-      bool ok = write_all(fd, data, size);
-      int err = errno;
-      if (::close(fd) != 0 && ok) {
-        ok = false;
-        err = errno;
-      }
-      if (!ok) error = std::string("write failed: ") + std::strerror(err);
-      return ok;
-    }
-  }
-  std::string temporary = path + ".tmp.XXXXXX";
-  int fd = ::mkstemp(&temporary[0]);
-  if (fd < 0) {
-    int err = errno;
-    error = std::string("cannot create the file: ") +
-            (err == ENOENT ? "no such directory" : std::strerror(err));
-    return false;
-  }
-  // mkstemp creates 0600; give the file the mode a plain open() would.
-  mode_t mask = ::umask(0);
-  ::umask(mask);
-  ::fchmod(fd, 0666 & ~mask);
-  bool ok = write_all(fd, data, size);
-  int err = errno;
-  if (::close(fd) != 0 && ok) {
-    ok = false;
-    err = errno;
-  }
-  if (ok && ::rename(temporary.c_str(), path.c_str()) != 0) {
-    ok = false;
-    err = errno;
-  }
-  if (!ok) {
-    ::unlink(temporary.c_str());
-    error = std::string("write failed: ") + std::strerror(err);
-  }
-  return ok;
-}
-
 bool write_pgm(const std::string& path, const ImageView& image, std::string& error) noexcept {
   if (!image.data || image.width <= 0 || image.height <= 0 || image.stride < image.width) {
     error = "cannot write an empty or invalid image";
@@ -685,13 +626,21 @@ bool write_png_gray(const std::string& path, const ImageView& image, std::string
     error = "invalid image stride";
     return false;
   }
-  return encode_and_write_png(path, image.data, image.width, image.height, image.stride, 1, error);
+  StagedFile file;
+  return encode_and_stage_png(file, path, image.data, image.width, image.height, image.stride, 1, error) &&
+         file.commit(error);
+}
+
+bool stage_png_rgb(StagedFile& file, const std::string& path, const std::uint8_t* rgb, int width,
+                   int height, std::string& error) noexcept {
+  return encode_and_stage_png(file, path, rgb, width, height, static_cast<std::ptrdiff_t>(width) * 3, 3,
+                              error);
 }
 
 bool write_png_rgb(const std::string& path, const std::uint8_t* rgb, int width, int height,
                    std::string& error) noexcept {
-  return encode_and_write_png(path, rgb, width, height, static_cast<std::ptrdiff_t>(width) * 3, 3,
-                              error);
+  StagedFile file;
+  return stage_png_rgb(file, path, rgb, width, height, error) && file.commit(error);
 }
 
 }  // namespace fastcorner::io

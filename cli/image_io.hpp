@@ -2,8 +2,7 @@
 // library itself): binary PGM and PPM read by its own exact parser, PNG/JPEG/BMP decoded by
 // stb_image (each file's structure checked first: JPEG's Huffman tables and frame size,
 // PNG's chunks, BMP's raster), colour converted to gray with BT.601 weights in exact integer
-// arithmetic, and PGM/PNG writers that replace the destination atomically (temporary file,
-// then rename).
+// arithmetic, and PGM/PNG writers that replace the destination atomically (staged_file.hpp).
 //
 // Every function is noexcept and reports failure as `false` plus a one-line reason in
 // `error` (the reason only; the caller adds the file name). Pixel buffers are allocated
@@ -17,6 +16,7 @@
 #include <string>
 
 #include "fastcorner/fastcorner.hpp"
+#include "staged_file.hpp"
 
 namespace fastcorner::io {
 
@@ -62,10 +62,9 @@ bool png_writable(int width, int height, int channels, std::string& error) noexc
 bool write_png_rgb(const std::string& path, const std::uint8_t* rgb, int width, int height,
                    std::string& error) noexcept;
 
-// Writes `size` bytes to `path` atomically: to a temporary file in the same directory,
-// then rename()d over the destination, so a failure never leaves a partial file behind.
-bool write_file_atomic(const std::string& path, const void* bytes, std::size_t size,
-                       std::string& error) noexcept;
+// The same PNG staged in `file`, to be committed with the run's other outputs.
+bool stage_png_rgb(StagedFile& file, const std::string& path, const std::uint8_t* rgb, int width,
+                   int height, std::string& error) noexcept;
 
 }  // namespace fastcorner::io
 

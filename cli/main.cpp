@@ -6,6 +6,8 @@
 // atomically, so a failed run never leaves something that looks like a result. No
 // exception leaves main.
 #include <algorithm>
+#include <cerrno>
+#include <csignal>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -28,21 +30,45 @@ constexpr int kExitSuccess = 0;
 constexpr int kExitFailure = 1;
 constexpr int kExitUsage = 2;
 
+// The text with control bytes written as \n, \t or \xNN, so that a file name holding a
+// newline cannot split the one-line message.
+std::string printable(const std::string& text) {
+  std::string out;
+  for (unsigned char c : text) {
+    if (c >= 0x20 && c != 0x7f) {
+      out += static_cast<char>(c);
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\x%02x", c);
+      out += escaped;
+    }
+  }
+  return out;
+}
+
 int fail(const std::string& file, const std::string& reason) {
-  std::fprintf(stderr, "fastcorner: %s: %s\n", file.c_str(), reason.c_str());
+  std::fprintf(stderr, "fastcorner: %s: %s\n", printable(file).c_str(), printable(reason).c_str());
   return kExitFailure;
 }
 
 int usage_error(const std::string& reason) {
-  std::fprintf(stderr, "fastcorner: %s\n%s\n", reason.c_str(), usage_line());
+  std::fprintf(stderr, "fastcorner: %s\n%s\n", printable(reason).c_str(), usage_line());
   return kExitUsage;
 }
 
 // Writes all of `text` to stdout and checks that it arrived (a closed pipe or a full disk
 // is a failure, not a silent success).
 bool write_stdout(const std::string& text) {
+  errno = 0;
   if (!text.empty() && std::fwrite(text.data(), 1, text.size(), stdout) != text.size()) return false;
   return std::fflush(stdout) == 0 && !std::ferror(stdout);
+}
+std::string stdout_failure() {
+  return errno != 0 ? std::string("write failed: ") + std::strerror(errno) : std::string("write failed");
 }
 
 int run_kernels() {
@@ -62,7 +88,7 @@ int run_kernels() {
                                                   : std::string("honoured")) +
              "\n";
   }
-  if (!write_stdout(table)) return fail("<stdout>", "write failed");
+  if (!write_stdout(table)) return fail("<stdout>", stdout_failure());
   return kExitSuccess;
 }
 
@@ -104,17 +130,23 @@ int run_detect(DetectArguments& a) {
                                ? render_json(a, image.width, image.height, result.kernel, keypoints)
                                : render_csv(keypoints);
 
+  // Every output is staged before any is written, and the files are replaced only once
+  // everything else has arrived, so a run that fails leaves every old output as it was.
+  io::StagedFile overlay, output;
   if (!a.overlay_path.empty()) {
     std::unique_ptr<std::uint8_t[]> rgb = draw_overlay(image.view(), keypoints);
     if (!rgb) return fail(a.overlay_path, "out of memory drawing the overlay");
-    if (!io::write_png_rgb(a.overlay_path, rgb.get(), image.width, image.height, error))
+    if (!io::stage_png_rgb(overlay, a.overlay_path, rgb.get(), image.width, image.height, error))
       return fail(a.overlay_path, error);
   }
-  if (a.output_path.empty()) {
-    if (!write_stdout(text)) return fail("<stdout>", "write failed");
-  } else if (!io::write_file_atomic(a.output_path, text.data(), text.size(), error)) {
+  if (!a.output_path.empty() && !output.stage(a.output_path, text.data(), text.size(), error))
     return fail(a.output_path, error);
-  }
+  // Direct writes first (stdout, a pipe, a device): they can fail half-way.
+  if (a.output_path.empty() && !write_stdout(text)) return fail("<stdout>", stdout_failure());
+  if (output.direct() && !output.commit(error)) return fail(a.output_path, error);
+  if (overlay.direct() && !overlay.commit(error)) return fail(a.overlay_path, error);
+  if (!output.commit(error)) return fail(a.output_path, error);
+  if (!overlay.commit(error)) return fail(a.overlay_path, error);
 
   if (!a.quiet) {
     const double ms = median(milliseconds);
@@ -135,10 +167,10 @@ int run(int argc, char** argv) {
   switch (arguments.command) {
     case Command::help:
       if (!write_stdout(std::string(usage_line()) + "\n\n" + help_text()))
-        return fail("<stdout>", "write failed");
+        return fail("<stdout>", stdout_failure());
       return kExitSuccess;
     case Command::version:
-      if (!write_stdout(std::string("fastcorner ") + version() + "\n")) return fail("<stdout>", "write failed");
+      if (!write_stdout(std::string("fastcorner ") + version() + "\n")) return fail("<stdout>", stdout_failure());
       return kExitSuccess;
     case Command::kernels: return run_kernels();
     case Command::detect: return run_detect(arguments.detect);
@@ -151,6 +183,8 @@ int run(int argc, char** argv) {
 }  // namespace fastcorner::cli
 
 int main(int argc, char** argv) {
+  // A closed pipe is a write error to report (exit 1 and one line), not a silent death.
+  std::signal(SIGPIPE, SIG_IGN);
   try {
     return fastcorner::cli::run(argc, argv);
   } catch (const std::bad_alloc&) {

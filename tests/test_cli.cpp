@@ -10,7 +10,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <sys/stat.h>
+
 #include <algorithm>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -47,6 +50,7 @@ std::vector<std::string> split(const std::string& text, char separator) {
 
 struct Outcome {
   int status = -1;  // exit status, or -1 if it did not exit normally (a crash)
+  int signal = 0;    // the signal that ended it, if one did
   std::string out, err;
 };
 
@@ -75,7 +79,7 @@ class Cli : public ::testing::Test {
 
   // Runs `fastcorner args...` with stdin from /dev/null. posix_spawnp: the emulator is named
   // without a path (qemu-aarch64) and found on PATH.
-  Outcome run(const std::vector<std::string>& args) const {
+  Outcome run(const std::vector<std::string>& args, bool closed_stdout = false) const {
     std::vector<std::string> words = split(FASTCORNER_CLI_EMULATOR, '|');
     words.push_back(FASTCORNER_CLI_PATH);
     words.insert(words.end(), args.begin(), args.end());
@@ -87,12 +91,33 @@ class Cli : public ::testing::Test {
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, 1, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    // closed_stdout: a pipe whose reading end is closed, and SIGPIPE at its default, as in
+    // `fastcorner ... | head -1` once head has gone
+    int pipe_ends[2] = {-1, -1};
+    if (closed_stdout) {
+      if (pipe(pipe_ends) != 0) {
+        ADD_FAILURE() << "pipe";
+        return Outcome{};
+      }
+      close(pipe_ends[0]);
+      posix_spawn_file_actions_adddup2(&actions, pipe_ends[1], 1);
+    } else {
+      posix_spawn_file_actions_addopen(&actions, 1, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    }
+    posix_spawnattr_t attributes;
+    posix_spawnattr_init(&attributes);
+    sigset_t pipe_signal;
+    sigemptyset(&pipe_signal);
+    sigaddset(&pipe_signal, SIGPIPE);
+    posix_spawnattr_setsigdefault(&attributes, &pipe_signal);
+    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGDEF);
     posix_spawn_file_actions_addopen(&actions, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     Outcome result;
     pid_t pid = 0;
-    int spawn_error = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+    int spawn_error = posix_spawnp(&pid, argv[0], &actions, &attributes, argv.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
+    posix_spawnattr_destroy(&attributes);
+    if (closed_stdout) close(pipe_ends[1]);
     if (spawn_error != 0) {
       ADD_FAILURE() << "cannot start " << argv[0] << ": " << spawn_error;
       return result;
@@ -101,6 +126,7 @@ class Cli : public ::testing::Test {
     while (waitpid(pid, &wait_status, 0) < 0) {
     }
     if (WIFEXITED(wait_status)) result.status = WEXITSTATUS(wait_status);
+    if (WIFSIGNALED(wait_status)) result.signal = WTERMSIG(wait_status);
     result.out = read_file(out_path);
     result.err = read_file(err_path);
     std::remove(out_path.c_str());
@@ -112,7 +138,7 @@ class Cli : public ::testing::Test {
   void expect_failure(const Outcome& r, int status, const std::string& file, const std::string& reason) const {
     EXPECT_EQ(r.status, status) << r.err;
     EXPECT_EQ(r.out, "") << "stdout must carry no keypoints on failure";
-    EXPECT_NE(r.err.find(file), std::string::npos) << "stderr: " << r.err;
+    if (!file.empty()) EXPECT_NE(r.err.find(file), std::string::npos) << "stderr: " << r.err;
     EXPECT_NE(r.err.find(reason), std::string::npos) << "stderr: " << r.err;
     EXPECT_EQ(r.err.compare(0, 12, "fastcorner: "), 0) << r.err;
     if (status == 1) EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
@@ -206,6 +232,56 @@ TEST_F(Cli, UnwritableOutput) {
   expect_failure(run({"detect", kPhoto, "--output", out}), 1, out, "cannot create");
 }
 
+// A run whose keypoints cannot be written leaves the overlay as it was: every output is
+// staged before any replaces a file (the overlay used to be renamed into place first).
+TEST_F(Cli, FailedOutputLeavesTheOverlayUntouched) {
+  const std::string overlay = write("old.png", "old overlay");
+  if (file_exists("/dev/full")) {
+    expect_failure(run({"detect", kPhoto, "--overlay", overlay, "--output", "/dev/full"}), 1, "/dev/full",
+                   "write failed: No space left on device");
+    EXPECT_EQ(read_file(overlay), "old overlay");
+  }
+  const std::string out = path("no_dir/corners.csv"), fresh = path("new.png");
+  expect_failure(run({"detect", kPhoto, "--overlay", fresh, "--output", out}), 1, out, "no such directory");
+  EXPECT_FALSE(file_exists(fresh));
+  EXPECT_EQ(read_file(overlay), "old overlay");
+}
+
+// /dev/stdout names the program's stdout, here a file the caller opened: the keypoints go
+// there, through the descriptor (they once went to a temporary renamed over /dev/stdout, or
+// nowhere), and a link to it is followed the same way and left a link.
+TEST_F(Cli, OutputToDevStdoutReachesTheCallersFile) {
+  if (!file_exists("/dev/stdout")) GTEST_SKIP() << "no /dev/stdout here";
+  const Outcome plain = run({"detect", kPhoto, "--quiet"});
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  const Outcome direct = run({"detect", kPhoto, "--quiet", "--output", "/dev/stdout"});
+  EXPECT_EQ(direct.status, 0) << direct.err;
+  EXPECT_EQ(direct.out, plain.out);
+  const std::string link = path("to_stdout");
+  ASSERT_EQ(symlink("/proc/self/fd/1", link.c_str()), 0);
+  const Outcome linked = run({"detect", kPhoto, "--quiet", "--output", link});
+  EXPECT_EQ(linked.status, 0) << linked.err;
+  EXPECT_EQ(linked.out, plain.out);
+  struct stat info;
+  ASSERT_EQ(lstat(link.c_str(), &info), 0);
+  EXPECT_TRUE(S_ISLNK(info.st_mode));
+}
+
+// A reader that has gone (`| head -1`) is a write error: exit 1 and one line, not death by
+// SIGPIPE with nothing said.
+TEST_F(Cli, ClosedPipeIsAWriteError) {
+  const Outcome r = run({"detect", kPhoto, "--quiet"}, true);
+  EXPECT_EQ(r.signal, 0);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("fastcorner: <stdout>: write failed: Broken pipe"), std::string::npos) << r.err;
+}
+
+// A file name with a newline in it cannot split the one-line message.
+TEST_F(Cli, MessagesStayOnOneLine) {
+  const std::string file = path("no\nsuch\x01.png");
+  expect_failure(run({"detect", file}), 1, path("no\\nsuch\\x01.png"), "file not found");
+}
+
 // ---- options: usage errors exit 2, library-range errors exit 1 -------------------------
 
 TEST_F(Cli, UsageErrors) {
@@ -228,6 +304,21 @@ TEST_F(Cli, UsageErrors) {
   expect_usage_error({"detect", kPhoto, "--threads", "5000"}, "expected an integer 0..4096");
   expect_usage_error({"detect", kPhoto, "--threshold", "99999999999"}, "for --threshold");  // not an int
   expect_usage_error({"kernels", "extra"}, "unexpected argument");
+  // an option where a value belongs is a forgotten value (it made a file named --quiet)
+  expect_usage_error({"detect", kPhoto, "--output", "--quiet"}, "--output needs a value, not the option '--quiet'");
+  expect_usage_error({"detect", kPhoto, "--output", "--help"}, "--output needs a value");
+  expect_usage_error({"detect", kPhoto, "--threshold", " 20"}, "invalid value ' 20' for --threshold");
+  expect_usage_error({"detect", kPhoto, "--threads", "+2"}, "invalid value '+2' for --threads");
+  expect_usage_error({"detect", "", kPhoto}, "empty IMAGE argument");
+  expect_usage_error({"detect", "--", ""}, "empty IMAGE argument");
+}
+
+// -h after an option that takes a value is that value (a kernel named -h), not a call for help.
+TEST_F(Cli, HelpIsNotAnOptionsValue) {
+  expect_failure(run({"detect", kPhoto, "--kernel", "-h"}), 1, kPhoto, "kernel '-h'");
+  const Outcome help = run({"detect", kPhoto, "--kernel", "scalar", "-h"});
+  EXPECT_EQ(help.status, 0);
+  EXPECT_NE(help.out.find("usage: fastcorner detect IMAGE"), std::string::npos);
 }
 
 TEST_F(Cli, LibraryRejectsOptionValues) {
@@ -314,6 +405,18 @@ TEST_F(Cli, JsonNamesAFileWhoseNameIsNotUtf8) {
   EXPECT_EQ(json.out.find('\xff'), std::string::npos);
 }
 
+// Quotes, backslashes and control bytes in a file name are escaped in the JSON string.
+TEST_F(Cli, JsonEscapesTheImagesName) {
+  fastcorner::io::GrayImage image;
+  std::string error;
+  ASSERT_TRUE(fastcorner::io::load_gray(kPhoto, image, error)) << error;
+  const std::string name = path("a\"b\\c\td.pgm");
+  ASSERT_TRUE(fastcorner::io::write_pgm(name, image.view(), error)) << error;
+  Outcome json = run({"detect", name, "--format", "json", "--quiet"});
+  ASSERT_EQ(json.status, 0) << json.err;
+  EXPECT_NE(json.out.find("a\\\"b\\\\c\\td.pgm\""), std::string::npos) << json.out.substr(0, 200);
+}
+
 TEST_F(Cli, OutputFileEqualsStdout) {
   for (const char* format : {"csv", "json"}) {
     Outcome to_stdout = run({"detect", kPhoto, "--format", format});
@@ -336,6 +439,12 @@ TEST_F(Cli, OverlayIsAValidPngOfTheImageSize) {
   ASSERT_TRUE(fastcorner::io::load_gray(overlay, image, error)) << error;
   EXPECT_EQ(image.width, 600);
   EXPECT_EQ(image.height, 400);
+  // Every corner's centre is drawn pure red, gray 76 by BT.601.
+  const Outcome csv = run({"detect", kData + "/coffee.png", "--quiet"});
+  const std::vector<fastcorner::Keypoint> corners = parse_csv(csv.out);
+  ASSERT_GT(corners.size(), 100u);
+  for (const fastcorner::Keypoint& k : corners)
+    ASSERT_EQ(image.data()[k.y * image.width + k.x], 76) << k.x << "," << k.y;
 }
 
 TEST_F(Cli, RepeatPrintsKeypointsOnceAndTheMedian) {

@@ -6,6 +6,7 @@
 #define _FILE_OFFSET_BITS 64
 #include <dirent.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -131,8 +132,8 @@ TEST_F(ImageIo, PgmMaxvalOutOfRange) {
 }
 
 TEST_F(ImageIo, PgmTruncated) {
-  expect_error(write("t1.pgm", "P5 4 4 255\nabc"), "truncated PGM");
-  expect_error(write("t2.pgm", "P5 4 4 255\n"), "truncated PGM");
+  expect_error(write("t1.pgm", "P5 4 4 255\nabc"), "truncated PGM: pixel data has 3 of 16 bytes");
+  expect_error(write("t2.pgm", "P5 4 4 255\n"), "truncated PGM: pixel data has 0 of 16 bytes");
   expect_error(write("t3.pgm", "P5\n4 4"), "truncated PGM header");
   expect_error(write("t4.pgm", "P5"), "truncated PGM header");
   expect_error(write("t5.pgm", "P5 4 4 255"), "truncated PGM header");
@@ -245,6 +246,21 @@ TEST_F(ImageIo, HugePngHeaderIsRejectedBeforeDecoding) {
   EXPECT_EQ(error.find("too large"), std::string::npos) << error;
 }
 
+// stb adds an alpha channel to a gray or RGB PNG with a tRNS chunk, and its buffers count it:
+// 1024 x 281,250 pixels of 16-bit RGB are 1.7 GB of samples, 2.3 GB with the alpha (this was
+// "out of memory" from stb). A zero-sized PNG gets the PGM's wording, not stb's.
+TEST_F(ImageIo, PngTransparencyCountsAsAChannel) {
+  std::string rgb16 = png_header_only(1024, 281250);
+  rgb16[24] = '\x10', rgb16[25] = '\x02';
+  GrayImage image;
+  std::string error;
+  EXPECT_FALSE(fastcorner::io::load_gray(write("rgb16.png", rgb16), image, error));
+  EXPECT_EQ(error.find("too large"), std::string::npos) << error;
+  const std::string trns("\x00\x00\x00\x06tRNS\x00\x01\x00\x02\x00\x03\x00\x00\x00\x00", 18);
+  expect_error(write("rgb16_trns.png", rgb16 + trns), "4 channels at 16 bits: more than 2 GiB");
+  expect_error(write("zero.png", png_header_only(0, 10)), "invalid PNG dimensions 0x10 (zero width or height)");
+}
+
 TEST(GrayFromRgb, Bt601IntegerFormula) {
   using fastcorner::io::gray_from_rgb;
   EXPECT_EQ(gray_from_rgb(0, 0, 0), 0);
@@ -323,6 +339,39 @@ TEST_F(ImageIo, DecodeFromMemory) {
       << error;
   EXPECT_EQ(image.data()[1], 'y');
   EXPECT_FALSE(fastcorner::io::decode_gray(nullptr, 0, image, error));
+}
+
+// A replaced file keeps its permission bits, a link keeps pointing at the file it named (the
+// file is replaced, not the link), a name near NAME_MAX works (the temporary's name is short),
+// and a stage that is never committed changes nothing and leaves nothing.
+TEST_F(ImageIo, AtomicWriteKeepsModeLinksAndLongNames) {
+  std::string error;
+  const std::string secret = write("secret.csv", "old");
+  ASSERT_EQ(chmod(secret.c_str(), 0600), 0);
+  ASSERT_TRUE(fastcorner::io::write_file_atomic(secret, "new", 3, error)) << error;
+  struct stat info;
+  ASSERT_EQ(stat(secret.c_str(), &info), 0);
+  EXPECT_EQ(info.st_mode & 07777, 0600u);
+  EXPECT_EQ(read_file(secret), "new");
+
+  write("target.csv", "old");
+  ASSERT_EQ(symlink("target.csv", path("link.csv").c_str()), 0);
+  ASSERT_TRUE(fastcorner::io::write_file_atomic(path("link.csv"), "via link", 8, error)) << error;
+  ASSERT_EQ(lstat(path("link.csv").c_str(), &info), 0);
+  EXPECT_TRUE(S_ISLNK(info.st_mode));
+  EXPECT_EQ(read_file(path("target.csv")), "via link");
+
+  const std::string long_name = path(std::string(250, 'n') + ".csv");
+  ASSERT_TRUE(fastcorner::io::write_file_atomic(long_name, "long", 4, error)) << error;
+  EXPECT_EQ(read_file(long_name), "long");
+  {
+    fastcorner::io::StagedFile staged;
+    ASSERT_TRUE(staged.stage(secret, "never", 5, error)) << error;
+    EXPECT_FALSE(staged.direct());
+  }
+  EXPECT_EQ(read_file(secret), "new");
+  EXPECT_EQ(list_directory(dir_),
+            (std::vector<std::string>{"link.csv", std::string(250, 'n') + ".csv", "secret.csv", "target.csv"}));
 }
 
 TEST_F(ImageIo, AtomicWriteReplacesAndFailsCleanly) {

@@ -44,16 +44,26 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   unsigned sum = 0;
   for (std::uint64_t i = 0; i < pixels; ++i) sum += image.data()[i];
   sink = sum;
-  // A binary PGM's raster follows its header: the pixels are bytes of the input, in order.
+  // A binary PGM's raster follows its header: the pixels are the input's bytes from there,
+  // in order. The header's end is found here independently of the parser (Netpbm: three
+  // numbers, each after whitespace and comments, then one whitespace byte).
   if (size >= 2 && data[0] == 'P' && data[1] == '5') {
     if (pixels > size) fail("PGM with more pixels than bytes");
-    bool found = false;  // somewhere after the header: every start is tried
-    for (std::size_t start = 0; start + pixels <= size && !found; ++start) {
-      std::size_t k = 0;
-      while (k < pixels && data[start + k] == image.data()[k]) ++k;
-      found = k == pixels;
+    auto space = [](std::uint8_t c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f'; };
+    std::size_t at = 2;
+    for (int number = 0; number < 3; ++number) {
+      while (at < size && (space(data[at]) || data[at] == '#')) {
+        if (data[at] == '#')
+          while (at < size && data[at] != '\n' && data[at] != '\r') ++at;
+        else
+          ++at;
+      }
+      while (at < size && data[at] >= '0' && data[at] <= '9') ++at;
     }
-    if (!found) fail("PGM pixels are not the file's bytes");
+    const std::size_t start = at + 1;  // past the one whitespace byte
+    if (start > size || size - start < pixels) fail("PGM decoded from fewer bytes than its raster");
+    for (std::uint64_t k = 0; k < pixels; ++k)
+      if (data[start + k] != image.data()[k]) fail("PGM pixels are not the raster's bytes");
   }
   return 0;
 }
