@@ -13,9 +13,11 @@ OUT ?= .
 all: $(OUT)/count_corners_c $(OUT)/count_corners_cpp
 
 $(OUT)/count_corners_c: count_corners.c
+	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(FC_CFLAGS) -o $@ $< $(FC_LIBS)
 
 $(OUT)/count_corners_cpp: count_corners.cpp
+	@mkdir -p $(@D)
 	$(CXX) $(CXXFLAGS) $(FC_CFLAGS) -o $@ $< $(FC_LIBS)
 
 .PHONY: all

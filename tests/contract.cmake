@@ -1,6 +1,6 @@
 # The contract tests that are not a plain GoogleTest binary per file (included from
 # tests/CMakeLists.txt after the test_*.cpp glob):
-#   - test_c_api: a C99 program compiled as C over fastcorner.h;
+#   - test_c_api: a C99 program compiled as C over fastcorner.h, and again with -fshort-enums;
 #   - forcing.<name>: test_forcing run once per kernel name with FASTCORNER_KERNEL set, since
 #     the dispatcher reads it once per process;
 #   - make_golden: the tool that writes tests/golden/*.csv with OpenCV (only when found), and
@@ -14,6 +14,15 @@ target_compile_options(test_c_api PRIVATE -Wall -Wextra -pedantic)
 target_link_libraries(test_c_api PRIVATE fastcorner)
 add_test(NAME c_api COMMAND test_c_api)
 set_tests_properties(c_api PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+# The same program with the enums only as wide as their values need (-fshort-enums, the
+# default of some embedded toolchains): the structs must keep the library's layout.
+add_executable(test_c_api_short_enums ${CMAKE_CURRENT_SOURCE_DIR}/test_c_api.c)
+set_target_properties(test_c_api_short_enums PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
+  C_EXTENSIONS OFF LINKER_LANGUAGE CXX)
+target_compile_options(test_c_api_short_enums PRIVATE -Wall -Wextra -pedantic -fshort-enums)
+target_link_libraries(test_c_api_short_enums PRIVATE fastcorner)
+add_test(NAME c_api_short_enums COMMAND test_c_api_short_enums)
+set_tests_properties(c_api_short_enums PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 
 # ---- FASTCORNER_KERNEL, one process per value ---------------------------------------------
 # Every name in the registry (read from dispatch/registry.cpp, so new kernels are covered

@@ -1,7 +1,8 @@
 /* The C API (include/fastcorner/fastcorner.h), compiled as C99 with -pedantic: default
  * options, create/destroy, detection with hand-checked output, truncation, every error
  * status with nothing written, the kernel list and per-call kernel forcing. A plain C
- * program (no GoogleTest): it prints each failed check and exits non-zero. */
+ * program (no GoogleTest): it prints each failed check and exits non-zero. Built twice, the
+ * second time with -fshort-enums (tests/contract.cmake). */
 #include <limits.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -277,6 +278,9 @@ int main(void) {
   fc_detector* other;
   CHECK(det != NULL);
   if (det == NULL) return 1;
+  /* every enum as wide as an int, whatever the compiler's enum sizing (-fshort-enums) */
+  CHECK(sizeof(fc_pattern) == sizeof(int) && sizeof(fc_comparison) == sizeof(int));
+  CHECK(sizeof(fc_score) == sizeof(int) && sizeof(fc_nms) == sizeof(int) && sizeof(fc_status) == sizeof(int));
   test_defaults();
   test_detect(det);
   test_truncation(det);

@@ -75,7 +75,7 @@ TEST_P(OutputTest, Truncation) {
       EXPECT_EQ(r.status, capacity < all.size() ? Status::truncated : Status::ok);
       EXPECT_STREQ(r.kernel, kernel());
       if (capacity < all.size()) {
-        EXPECT_GT(std::strlen(r.message), 0u);
+        EXPECT_NE(std::strstr(r.message, capacity == 0 ? "none written" : "the first ones"), nullptr) << r.message;
       }
       for (std::size_t i = 0; i < buffer.size(); ++i) {
         const Keypoint want = i < r.written ? all[i] : Keypoint{-1, -2, -3};

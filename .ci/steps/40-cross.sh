@@ -51,7 +51,7 @@ neon_only() {  # OBJDUMP OBJECT PATTERN
     { echo "40-cross: $2 has $found instructions beyond NEON ('$3')" >&2; exit 1; }
   echo "== 40-cross: $2 has no instruction beyond NEON"
 }
-hwy_neon_object=src/hwy/CMakeFiles/fastcorner_kernel_hwy_neon.dir/classify_hwy.cpp.o
+hwy_neon_object=src/hwy/CMakeFiles/fastcorner_kernel_hwy_neon.dir/kernel_sources/hwy_neon_classify_hwy.cpp.o
 
 # The suite's cases of the x86 kernels (600 of 1,100: every kernel-parameterised test, for
 # each of the ten) are left out of the ARM runs: they are not compiled there and would only

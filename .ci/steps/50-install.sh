@@ -29,6 +29,11 @@ install_tree() {
            lib/cmake/fastcorner/fastcornerTargets.cmake lib/pkgconfig/fastcorner.pc; do
     [ -f "$tmp/$name/$f" ] || { echo "50-install: $name: $f was not installed" >&2; exit 1; }
   done
+  # Every member of the archive has a name of its own, so a product that merges it into its
+  # own library (ar x, then ar rcs) keeps every kernel.
+  local twice
+  twice=$(ar t "$tmp/$name/lib/libfastcorner.a" | sort | uniq -d)
+  [ -z "$twice" ] || { echo "50-install: $name: archive members with the same name: $twice" >&2; exit 1; }
   # Only fastcorner::fastcorner is exported: no kernel object library leaks into the set.
   if grep -q "fastcorner_kernel" "$tmp/$name"/lib/cmake/fastcorner/fastcornerTargets*.cmake; then
     echo "50-install: $name: a kernel object library is in the export set" >&2; exit 1
@@ -64,7 +69,7 @@ build_examples() {
     -DCMAKE_PREFIX_PATH="$prefix" "${cmake_args[@]}" >/dev/null
   cmake --build "$tmp/ex-c-only-$name" >/dev/null
   # The same sources with pkg-config only (PKG_CONFIG_LIBDIR hides the host's .pc files).
-  mkdir -p "$tmp/ex-pc-$name"
+  # (no mkdir first: the Makefile makes OUT itself)
   PKG_CONFIG_LIBDIR="$prefix/lib/pkgconfig" make -s -C examples OUT="$tmp/ex-pc-$name" "${make_args[@]}"
   for exe in "$tmp"/ex-cmake-"$name"/count_corners_c "$tmp"/ex-cmake-"$name"/count_corners_cpp \
              "$tmp"/ex-c-only-"$name"/count_corners_c_only \
@@ -82,6 +87,15 @@ native_build=build-install-native
 [ -f build/CMakeCache.txt ] && native_build=build  # scripts/test.sh's tree, in CI
 install_tree native "$native_build"
 build_examples native ""
+# A product that merges the archive into its own (ar x, ar rcs) keeps every kernel.
+merge=$tmp/merge
+mkdir -p "$merge"
+(cd "$merge" && ar x "$tmp/native-moved/lib/libfastcorner.a" && ar rcs libproduct.a ./*.o)
+cc -O2 -I"$tmp/native-moved/include" examples/count_corners.c "$merge/libproduct.a" -lstdc++ -lm -lpthread \
+  -o "$merge/count_corners"
+out=$("$merge/count_corners")
+grep -qE ': [1-9][0-9]* corners' <<<"$out" || { echo "50-install: the merged archive's example failed" >&2; exit 1; }
+echo "native merged archive: ${out%%$'\n'*}"
 echo "== 50-install: native done ($(( $(date +%s) - start )) s)"
 
 cross_build=build-install-aarch64

@@ -14,34 +14,57 @@
 extern "C" {
 #endif
 
+/* Every enum has a last member of value 0x7fffffff that is never a valid value: it makes the
+ * enum as wide as an int under -fshort-enums too (a default of some embedded toolchains), so
+ * the structs below have the same layout for the caller as for the library. */
 typedef enum fc_pattern {
   FC_PATTERN_9_16 = 0,
   FC_PATTERN_10_16,
   FC_PATTERN_11_16,
   FC_PATTERN_12_16,
   FC_PATTERN_7_12,
-  FC_PATTERN_5_8
+  FC_PATTERN_5_8,
+  FC_PATTERN_INT_SIZED_ = 0x7fffffff
 } fc_pattern;
 
-typedef enum fc_comparison { FC_COMPARISON_STRICT = 0, FC_COMPARISON_INCLUSIVE } fc_comparison;
-typedef enum fc_score { FC_SCORE_THRESHOLD = 0, FC_SCORE_SAD, FC_SCORE_NONE } fc_score;
-typedef enum fc_nms { FC_NMS_STRICT = 0, FC_NMS_ASYMMETRIC, FC_NMS_NONE } fc_nms;
+typedef enum fc_comparison {
+  FC_COMPARISON_STRICT = 0,
+  FC_COMPARISON_INCLUSIVE,
+  FC_COMPARISON_INT_SIZED_ = 0x7fffffff
+} fc_comparison;
+typedef enum fc_score {
+  FC_SCORE_THRESHOLD = 0,
+  FC_SCORE_SAD,
+  FC_SCORE_NONE,
+  FC_SCORE_INT_SIZED_ = 0x7fffffff
+} fc_score;
+typedef enum fc_nms {
+  FC_NMS_STRICT = 0,
+  FC_NMS_ASYMMETRIC,
+  FC_NMS_NONE,
+  FC_NMS_INT_SIZED_ = 0x7fffffff
+} fc_nms;
 
-/* Same values, same meaning as fastcorner::Status. */
+/* Same values, same meaning as fastcorner::Status (fastcorner.hpp). Only FC_OK and
+ * FC_TRUNCATED carry output; on every other status nothing was written. */
 typedef enum fc_status {
   FC_OK = 0,
-  FC_TRUNCATED,
-  FC_NULL_DATA,
-  FC_NEGATIVE_SIZE,
-  FC_STRIDE_TOO_SMALL,
-  FC_SIZE_OVERFLOW,
-  FC_UNKNOWN_PATTERN,
-  FC_THRESHOLD_OUT_OF_RANGE,
-  FC_INVALID_OPTIONS,
-  FC_UNKNOWN_KERNEL,
-  FC_KERNEL_UNAVAILABLE,
+  FC_TRUNCATED,              /* more keypoints than `capacity`: the first `capacity` in raster
+                                order were written, `found` counts all (capacity 0 counts) */
+  FC_NULL_DATA,              /* image data NULL but the image is not empty */
+  FC_NEGATIVE_SIZE,          /* width or height < 0 */
+  FC_STRIDE_TOO_SMALL,       /* stride < width */
+  FC_SIZE_OVERFLOW,          /* stride * height, or the working rows of this width, do not fit
+                                in memory addresses (width at most INT_MAX - 8192) */
+  FC_UNKNOWN_PATTERN,        /* pattern out of range */
+  FC_THRESHOLD_OUT_OF_RANGE, /* 0..255 strict, 1..255 inclusive */
+  FC_INVALID_OPTIONS,        /* an option out of range or an invalid combination (score none
+                                without nms none, threads < 0) */
+  FC_UNKNOWN_KERNEL,         /* no kernel has this name */
+  FC_KERNEL_UNAVAILABLE,     /* the kernel is not compiled in or this CPU cannot run it */
   FC_OUT_OF_MEMORY,
-  FC_INVALID_ARGUMENT
+  FC_INVALID_ARGUMENT,       /* a NULL detector, image or options, or out NULL with capacity > 0 */
+  FC_STATUS_INT_SIZED_ = 0x7fffffff
 } fc_status;
 
 typedef struct fc_image {
@@ -84,8 +107,10 @@ fc_options fc_default_options(void);
 fc_detector* fc_detector_create(void);
 void fc_detector_destroy(fc_detector* detector);
 
-/* Writes at most `capacity` keypoints to `out` in raster order. On error nothing is
- * written. `result` may be NULL; the status is also returned. */
+/* Writes at most `capacity` keypoints to `out` in raster order. FC_OK: all of them were
+ * written; FC_TRUNCATED: the first `capacity` were (their output is valid, and `found` is the
+ * total, so out = NULL with capacity 0 counts); any other status: nothing was written.
+ * `result` may be NULL; the status is also returned. result->message is never NULL. */
 fc_status fc_detect(fc_detector* detector, const fc_image* image, const fc_options* options,
                     fc_keypoint* out, size_t capacity, fc_result* result);
 

@@ -313,7 +313,7 @@ Result detect_into(Workspace& ws, const ImageView& image, const Options& options
   r.written = std::min(r.found, capacity);
   if (r.found > capacity) {
     r.status = Status::truncated;
-    r.message = "more keypoints than the output capacity: the first ones in raster order were written";
+    r.message = detail::truncated_message(capacity);
   }
   return r;
 }

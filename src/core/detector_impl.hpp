@@ -36,6 +36,13 @@ struct Workspace {
   bool reserve(std::size_t strength_cells, std::size_t sad_cells, std::size_t mark_words) noexcept;
 };
 
+// The message of Status::truncated, for both the single-thread and the threaded forms; with
+// capacity 0 the call counted and wrote nothing.
+inline const char* truncated_message(std::size_t capacity) noexcept {
+  return capacity == 0 ? "more keypoints than the output capacity: capacity 0, so they were counted and none written"
+                       : "more keypoints than the output capacity: the first ones in raster order were written";
+}
+
 struct ParallelState;  // parallel_detect.hpp
 
 }  // namespace detail

@@ -205,8 +205,7 @@ Result detect_parallel(ParallelState& state, Workspace& caller_workspace,
   result.written = written;
   if (found > capacity) {
     result.status = Status::truncated;
-    result.message =
-        "more keypoints than the output capacity: the first ones in raster order were written";
+    result.message = truncated_message(capacity);
   }
   return result;
 }
