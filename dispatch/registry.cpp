@@ -40,7 +40,8 @@ constexpr ClassifyBandFn kAvx512 = nullptr;
 // The NMS of the default rule at a kernel's own width, so that a process that forces a
 // kernel runs no wider instruction: the 512-bit kernels' own, 64 pixels per step (built
 // with the avx512 kernel), and the 128-bit ones' baseline, 16 pixels per SSE2 step
-// (src/core/suppress.cpp). The others use the CPU's choice (strict_nms: AVX2).
+// (src/core/suppress.cpp), which the plain C++ kernels take too. The others use the CPU's
+// choice (strict_nms: AVX2).
 #ifdef FASTCORNER_WITH_AVX512
 constexpr StrictNms kSuppress512{&avx512::keep_strict_steps, &avx512::mark_nonzero_steps};
 #else
@@ -187,12 +188,14 @@ const KernelEntry kRegistry[] = {
      has_neon, true, {}, kMarksSteps},
     {"hwy", "Google Highway, the best of its targets above that this CPU runs (portable)",
      kHwyBest, has_hwy_target, false, {}, kMarksSteps},
+    // The plain C++ kernels take the baseline NMS too, so that forcing one keeps a process
+    // off AVX (SSE2 is part of every x86-64 CPU).
     {"scalar", "portable C++, cardinal pre-test and early rejection", &scalar::classify_band,
-     always, true},
+     always, true, kSuppress128},
     {"tree", "portable C++, ID3 decision tree learned from photographs (tools/train_tree)",
-     kTree, always, false},
+     kTree, always, false, kSuppress128},
     {"reference", "brute-force segment test from the definition (the test oracle)",
-     &reference::classify_band, always, false},
+     &reference::classify_band, always, false, kSuppress128},
 };
 constexpr std::size_t kRegistrySize = sizeof(kRegistry) / sizeof(kRegistry[0]);
 

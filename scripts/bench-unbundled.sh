@@ -14,7 +14,7 @@ cd "$(dirname "$0")/.."
 build=${FASTCORNER_BENCH_BUILD:-build-bench}
 photos=(aero1.jpg baboon.jpg building.jpg butterfly.jpg fruits.jpg home.jpg leuvenA.jpg messi5.jpg)
 dir=out/unbundled
-scripts/install-deps.sh core bench
+scripts/install-deps.sh core simd bench
 if [ ! -f "$dir/photos/${photos[-1]}" ]; then
   echo "== fetching opencv-doc (OpenCV's sample data) into $dir/"
   rm -rf "$dir" && mkdir -p "$dir/deb" "$dir/photos"

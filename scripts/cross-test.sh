@@ -23,7 +23,7 @@ esac
 build=${1:-$default_dir}
 shift || true
 jobs=${JOBS:-$(nproc)}
-scripts/install-deps.sh core cross
+scripts/install-deps.sh core simd cross
 cmake -S . -B "$build" -DCMAKE_TOOLCHAIN_FILE="$PWD/$toolchain" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
 cmake --build "$build" -j"$jobs"
 

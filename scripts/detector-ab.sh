@@ -23,7 +23,7 @@
 # on a frame.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-[ $# -ge 1 ] || { sed -n '2,22p' "$0"; exit 2; }
+[ $# -ge 1 ] || { sed -n '2,23p' "$0"; exit 2; }
 rev=$1
 shift
 [ $# -ge 1 ] || set -- avx2

@@ -17,7 +17,7 @@
 # fetches). Exits non-zero when the two revisions' strength maps differ on any frame.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-[ $# -ge 1 ] || { sed -n '2,16p' "$0"; exit 2; }
+[ $# -ge 1 ] || { sed -n '2,17p' "$0"; exit 2; }
 rev=$1
 shift
 [ $# -ge 1 ] || set -- avx2

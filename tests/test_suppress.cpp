@@ -135,6 +135,21 @@ TEST(SuppressStrict, TheKernelsOwnVersionsEqualTheRule) {
   if (checked.empty()) GTEST_SKIP() << "no usable kernel with its own NMS in this build and CPU";
 }
 
+// Forcing a plain C++ kernel keeps a process off AVX: its frames take the baseline NMS, not
+// the CPU's AVX2 one.
+TEST(SuppressStrict, ThePlainKernelsTakeTheBaseline) {
+  int found = 0;
+  for (std::size_t i = 0; i < fastcorner::detail::registry_size(); ++i) {
+    const fastcorner::detail::KernelEntry& k = fastcorner::detail::registry_entry(i);
+    const std::string name = k.name;
+    if (name != "scalar" && name != "tree" && name != "reference") continue;
+    ++found;
+    EXPECT_EQ(k.suppress.keep, &fastcorner::detail::keep_strict_steps_baseline) << name;
+    EXPECT_EQ(k.suppress.mark, &fastcorner::detail::mark_nonzero_steps_baseline) << name;
+  }
+  EXPECT_EQ(found, 3);
+}
+
 // The kernels that mark the steps of their strength rows themselves (KernelEntry::marks_steps)
 // mark exactly those that hold a strength: random images of every content model, every
 // pattern, widths from narrower than a block to three words of marks (and either side of

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The core library is built with -fno-exceptions (FASTCORNER_NO_EXCEPTIONS, on by default),
 # and the main CI build's tests pass that way. This step proves the flag really reaches
-# every library source: it configures a throwaway tree with compile_commands.json, checks
-# that each command compiling a file of src/ or dispatch/ carries -fno-exceptions (and that
+# every library source: it configures a throwaway tree of the library alone with
+# compile_commands.json, checks that every command in it carries -fno-exceptions (and that
 # only the two files that catch the standard library's exceptions turn them back on), then
 # compiles a `throw` with the exact command of src/core/detector.cpp, which must fail.
 set -euo pipefail
@@ -19,7 +19,8 @@ missing=0
 catching=""
 detector_cmd=""
 while IFS=$'\t' read -r cmd file; do
-  case "$file" in "$root"/src/*|"$root"/dispatch/*) ;; *) continue ;; esac
+  # Every entry: this tree builds the library alone, and its kernels are compiled from
+  # one-line copies in the build tree (cmake/kernels.cmake), which a filter on src/ missed.
   checked=$((checked + 1))
   case " $cmd " in
     *" -fno-exceptions "*) ;;
@@ -38,6 +39,12 @@ while IFS=$'\t' read -r cmd file; do
 done < <(awk -F'"' '/"command":/ {c = $0; sub(/^[^:]*: "/, "", c); sub(/",$/, "", c)}
                    /"file":/ {print c "\t" $4}' "$db")
 [ "$checked" -gt 0 ] || { echo "05-no-exceptions: no library sources found in $db"; exit 1; }
+# the kernels' commands are among them (those of avx2 and scalar at least, on x86)
+if [ "$(uname -m)" = x86_64 ]; then
+  for kernel in avx2_classify_avx2 scalar_scalar; do
+    grep -q "kernel_sources/$kernel.cpp" "$db" || { echo "05-no-exceptions: $kernel not in $db"; exit 1; }
+  done
+fi
 [ "$missing" -eq 0 ] || exit 1
 [ -n "$detector_cmd" ] || { echo "05-no-exceptions: src/core/detector.cpp not in $db"; exit 1; }
 

@@ -9,7 +9,7 @@
 # runs can test, then gets its full 10,000 per pattern on aarch64 and on armv7.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-scripts/install-deps.sh core cross
+scripts/install-deps.sh core simd cross
 start=$(date +%s)
 export FASTCORNER_TEST_SCALE=${FASTCORNER_TEST_SCALE:-0.05}
 

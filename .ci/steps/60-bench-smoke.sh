@@ -5,7 +5,7 @@
 # unless the case ran and its cv::FAST comparison found identical keypoints.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-scripts/install-deps.sh core bench
+scripts/install-deps.sh core simd bench
 cmake -S . -B build >/dev/null  # picks up Google Benchmark and OpenCV if just installed
 cmake --build build -j"$(nproc)" --target fastcorner_bench
 out=$(mktemp)
