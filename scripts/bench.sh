@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # bench.sh: the whole performance comparison on a fresh machine. Installs what is missing
 # (scripts/install-deps.sh core simd bench: compiler, CMake, xsimd and Highway for the
-# portable kernels, Google Benchmark, OpenCV), builds the harness in Release, runs it (fastcorner vs cv::FAST on every bundled photograph at its own
-# size, 64x48, 640x480, 1920x1080 and 3840x2160, with frames in the caches and from memory;
+# portable kernels, Google Benchmark, OpenCV), builds the harness in Release, runs it
+# (fastcorner vs cv::FAST on every bundled photograph at its own size, 64x48, 640x480,
+# 1920x1080 and 3840x2160, with frames in the caches and from memory;
 # 1 vs 2 threads; every kernel at own size and
 # 1920x1080, 7_12 and 5_8 for the hand-written x86 kernels), writes
 # the Google Benchmark JSON to out/benchmarks.json and turns it into the tables and the plot
