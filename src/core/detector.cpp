@@ -291,7 +291,7 @@ Result detect_with(Workspace& ws, const ImageView& image, const Options& options
   }
   if (sink.ran_out_of_memory()) {
     result.status = Status::out_of_memory;
-    result.message = "could not allocate memory for the keypoints";
+    result.message = detail::kKeypointsOutOfMemory;
     return result;
   }
   result.found = sink.found;
@@ -338,7 +338,7 @@ Result detect_rows_vector(Workspace& ws, const ImageView& image, const Options& 
   if (!replace(out, ws.staged)) {
     Result failed;
     failed.status = Status::out_of_memory;
-    failed.message = "could not allocate memory for the keypoints";
+    failed.message = detail::kKeypointsOutOfMemory;
     return failed;
   }
   r.written = out.size();

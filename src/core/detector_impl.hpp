@@ -36,6 +36,9 @@ struct Workspace {
   bool reserve(std::size_t strength_cells, std::size_t sad_cells, std::size_t mark_words) noexcept;
 };
 
+// The message of Status::out_of_memory when the keypoints' list could not grow.
+constexpr const char* kKeypointsOutOfMemory = "could not allocate memory for the keypoints";
+
 // The message of Status::truncated, for both the single-thread and the threaded forms; with
 // capacity 0 the call counted and wrote nothing.
 inline const char* truncated_message(std::size_t capacity) noexcept {

@@ -184,7 +184,7 @@ Result detect_parallel(ParallelState& state, Workspace& caller_workspace,
     // room for all of them first: if there is none, the caller's vector is as it was
     if (!reserve(*out_vector, found)) {
       result.status = Status::out_of_memory;
-      result.message = "could not allocate memory for the keypoints";
+      result.message = kKeypointsOutOfMemory;
       return result;
     }
     out_vector->clear();
