@@ -163,10 +163,29 @@ TEST(KernelInfo, SupportedIsTheCpusAnswerCompiledInOrNot) {
       EXPECT_EQ(k.supported, !!__builtin_cpu_supports("avx2"));
     if (name == "avx512")
       EXPECT_EQ(k.supported, __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw"));
+    if (name == "avx512-vbmi2")
+      EXPECT_EQ(k.supported, __builtin_cpu_supports("avx512vbmi") && __builtin_cpu_supports("avx512vbmi2") &&
+                                 __builtin_cpu_supports("popcnt"));
+    if (name == "xsimd-avx512")
+      EXPECT_EQ(k.supported, __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512cd") &&
+                                 __builtin_cpu_supports("avx512dq"));
+    if (name == "hwy-avx3")
+      EXPECT_EQ(k.supported, __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq") &&
+                                 __builtin_cpu_supports("avx512vl"));
+    if (name == "hwy-sse4")
+      EXPECT_EQ(k.supported, __builtin_cpu_supports("sse4.1") && __builtin_cpu_supports("sse4.2"));
     if (name == "neon" || name == "xsimd-neon" || name == "hwy-neon") EXPECT_FALSE(k.supported);
 #endif
   }
 }
+
+#if defined(__x86_64__) || defined(__i386__)
+// The AMD rule (avx512 first) rests on the CPUID vendor; the dispatch tests read the same
+// flag, so it is checked here against the compiler's own reading.
+TEST(CpuFeatures, TheVendorIsTheCompilersAnswer) {
+  EXPECT_EQ(fastcorner::detail::cpu_features().amd, !!__builtin_cpu_is("amd"));
+}
+#endif
 
 #ifdef FASTCORNER_FORCING_NAMES
 // tests/contract.cmake makes one forcing.<name> ctest entry per registry name it finds in

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <new>
+#include <string>
 #include <vector>
 
 #include "fastcorner/fastcorner.h"
@@ -158,6 +159,52 @@ TEST(OutOfMemoryCApi, DetectorWithoutItsStateIsNull) {
   fc_detector* detector = fc_detector_create();
   ASSERT_NE(detector, nullptr);
   fc_detector_destroy(detector);
+}
+
+// No allocation per frame once the detector has seen its largest frame, on one thread: a
+// large and a small frame alternating, into a buffer and into a vector, with threshold and
+// SAD scores, all run while every allocation is refused, and give what they gave before.
+// (A workspace that reallocated for a smaller frame, or a staged list let go after each
+// frame, passed every other test: a mutation review, twenty-sixth session.) Results are
+// kept in fixed arrays while allocations are refused, since a failing assertion allocates.
+TEST(NoAllocation, WarmedUpFramesOfOtherSizesAllocateNothing) {
+  const std::vector<std::uint8_t> big = frame(640, 480, true), small = frame(64, 48, true);
+  const fastcorner::ImageView views[2] = {{big.data(), 640, 480, 640}, {small.data(), 64, 48, 64}};
+  for (const fastcorner::Score score : {fastcorner::Score::threshold, fastcorner::Score::sad}) {
+    fastcorner::Options options;
+    options.score = score;
+    fastcorner::Detector detector;
+    std::vector<Keypoint> want[2], buffer(1 << 17), out;
+    for (int v = 0; v < 2; ++v) {  // the warm-up, and the expectations
+      ASSERT_TRUE(detector.detect(views[v], options, want[v]).ok());
+      ASSERT_TRUE(detector.detect(views[v], options, buffer.data(), buffer.size()).ok());
+      ASSERT_GT(want[v].size(), 10u);
+    }
+    out.reserve(want[0].size());  // the caller's vector: its growth is the caller's
+    constexpr int kRounds = 3;
+    Status vector_status[kRounds][2], buffer_status[kRounds][2];
+    bool vector_same[kRounds][2], buffer_same[kRounds][2];
+    g_allowed.store(0);
+    for (int round = 0; round < kRounds; ++round)
+      for (int v = 1; v >= 0; --v) {  // small first: the larger frame came before it
+        vector_status[round][v] = detector.detect(views[v], options, out).status;
+        vector_same[round][v] = same(out, want[v]);
+        const fastcorner::Result r = detector.detect(views[v], options, buffer.data(), buffer.size());
+        buffer_status[round][v] = r.status;
+        buffer_same[round][v] = r.written == want[v].size() &&
+                                std::memcmp(buffer.data(), want[v].data(), r.written * sizeof(Keypoint)) == 0;
+      }
+    g_allowed.store(-1);
+    for (int round = 0; round < kRounds; ++round)
+      for (int v = 0; v < 2; ++v) {
+        SCOPED_TRACE(std::string(score == fastcorner::Score::sad ? "sad" : "threshold") + " frame " +
+                     std::to_string(v) + " round " + std::to_string(round));
+        EXPECT_EQ(vector_status[round][v], Status::ok);
+        EXPECT_TRUE(vector_same[round][v]);
+        EXPECT_EQ(buffer_status[round][v], Status::ok);
+        EXPECT_TRUE(buffer_same[round][v]);
+      }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Threads, OutOfMemory, ::testing::Values(1, 2, 4),

@@ -313,6 +313,10 @@ TEST_P(Threads, TruncationKeepsTheFirstKeypointsAndTheTotal) {
       ASSERT_EQ(r.found, all.size()) << "threads=" << n << " capacity=" << capacity;
       ASSERT_EQ(r.written, std::min(capacity, all.size()));
       ASSERT_EQ(r.status, capacity < all.size() ? fastcorner::Status::truncated : fastcorner::Status::ok);
+      // the message as from one thread ("none written" with capacity 0)
+      Options one = o;
+      one.threads = 1;
+      ASSERT_STREQ(r.message, fastcorner::Detector().detect(img.view(), one, buffer.data(), capacity).message);
       ASSERT_EQ(buffer[r.written].x, -7) << "wrote past the capacity";
       buffer.resize(r.written);
       ASSERT_EQ(first_difference(buffer, std::vector<Keypoint>(all.begin(), all.begin() + r.written)), "")
@@ -451,6 +455,21 @@ TEST(ThreadedFrames, MoveAssignmentReleasesTheTargetsHelpers) {
     ASSERT_TRUE(d->detect(view, o, got).ok());
     EXPECT_EQ(first_difference(got, expected), "");
   }
+}
+
+// Each thread gets at least 64 rows (docs/threads.md) and 128 Ki pixels: a wide frame of
+// few rows runs on fewer threads than asked.
+TEST(ThreadPlanning, FewRowsRunOnFewerThreads) {
+  std::vector<std::uint8_t> pixels(4096 * 512);
+  Options o;
+  o.threads = 8;
+  auto planned = [&](int width, int height) {
+    return fastcorner::detail::plan_participants({pixels.data(), width, height, width}, o);
+  };
+  EXPECT_EQ(planned(4096, 100), 1);  // 400 Ki pixels, but 100 rows: one thread
+  EXPECT_EQ(planned(4096, 200), 3);  // 200 / 64
+  EXPECT_EQ(planned(4096, 512), 8);
+  EXPECT_EQ(planned(256, 512), 1);   // 128 Ki pixels: one thread's worth
 }
 
 // The guided bands partition the rows in order, shrink towards the end (so the threads
