@@ -132,9 +132,10 @@ bool StagedFile::stage(const std::string& path, const void* bytes, std::size_t s
     // The replacement keeps what the old file had: its mode, and its owner where this
     // process may give it (root; otherwise the owner is this user's, as the file may be).
     ::fchmod(fd, info.st_mode & 07777);
-    if (info.st_uid != ::geteuid() || info.st_gid != ::getegid())
-      if (::fchown(fd, info.st_uid, info.st_gid) != 0) {
-      }
+    if (info.st_uid != ::geteuid() || info.st_gid != ::getegid()) {
+      const int refused = ::fchown(fd, info.st_uid, info.st_gid);  // then the file stays ours
+      (void)refused;
+    }
   } else {
     // mkstemp creates 0600; give the file the mode a plain open() would.
     const mode_t mask = ::umask(0);
