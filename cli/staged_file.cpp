@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <new>
+#include <utility>
 
 namespace fastcorner::io {
 
@@ -37,8 +38,7 @@ int descriptor_named(const std::string& name) {
 // Names whose file is not a file to replace: the process's own descriptors and anything in
 // /proc (a rename there would replace a link, not the file the caller has open).
 bool is_special_name(const std::string& name) {
-  return name == "/dev/stdout" || name == "/dev/stderr" || starts_with(name, "/dev/fd/") ||
-         starts_with(name, "/proc/");
+  return descriptor_named(name) >= 0 || starts_with(name, "/dev/fd/") || starts_with(name, "/proc/");
 }
 
 // Follows `path` through symbolic links to the name a rename must replace; `special` is
@@ -90,7 +90,6 @@ bool StagedFile::stage(const std::string& path, const void* bytes, std::size_t s
   if (!temporary_.empty()) ::unlink(temporary_.c_str());
   temporary_.clear();
   direct_bytes_.reset();
-  staged_ = false;
   const auto* data = static_cast<const std::uint8_t*>(bytes);
   if (path.empty()) {
     error = "no file name";
@@ -113,7 +112,6 @@ bool StagedFile::stage(const std::string& path, const void* bytes, std::size_t s
     if (size) std::memcpy(direct_bytes_.get(), data, size);
     direct_size_ = size;
     destination_ = name;
-    staged_ = true;
     return true;
   }
   // A short name of its own in the destination's directory: the destination's name plus a
@@ -155,15 +153,13 @@ bool StagedFile::stage(const std::string& path, const void* bytes, std::size_t s
   }
   destination_ = name;
   temporary_ = temporary;
-  staged_ = true;
   return true;
 }
 
 bool StagedFile::commit(std::string& error) noexcept {
-  if (!staged_) return true;
-  staged_ = false;
-  if (temporary_.empty()) {
-    const std::uint8_t* data = direct_bytes_.get();
+  if (direct()) {
+    const std::unique_ptr<std::uint8_t[]> bytes = std::move(direct_bytes_);  // committed once
+    const std::uint8_t* data = bytes.get();
     const std::size_t size = direct_size_;
     int fd = descriptor_named(destination_);
     const bool own = fd < 0;
@@ -179,10 +175,10 @@ bool StagedFile::commit(std::string& error) noexcept {
       ok = false;
       err = errno;
     }
-    direct_bytes_.reset();
     if (!ok) error = write_failed(err);
     return ok;
   }
+  if (temporary_.empty()) return true;  // nothing staged, or committed already
   const std::string temporary = temporary_;
   temporary_.clear();
   if (::rename(temporary.c_str(), destination_.c_str()) != 0) {

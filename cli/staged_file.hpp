@@ -35,16 +35,15 @@ class StagedFile {
   bool stage(const std::string& path, const void* bytes, std::size_t size,
              std::string& error) noexcept;
   // Whether commit() writes to the destination itself rather than renaming a finished file.
-  bool direct() const noexcept { return staged_ && temporary_.empty(); }
+  bool direct() const noexcept { return direct_bytes_ != nullptr; }
   // Makes the staged bytes the destination's contents; a second call does nothing.
   bool commit(std::string& error) noexcept;
 
  private:
   std::string destination_;  // what commit() writes or renames over (a link's target)
   std::string temporary_;    // empty for a direct destination
-  std::unique_ptr<std::uint8_t[]> direct_bytes_;
+  std::unique_ptr<std::uint8_t[]> direct_bytes_;  // a direct destination's bytes, until commit
   std::size_t direct_size_ = 0;
-  bool staged_ = false;
 };
 
 // Both steps at once: `path` holds the bytes afterwards or is as it was.
