@@ -27,33 +27,23 @@ unsigned long long read_xcr0() {
 }
 
 CpuFeatures detect() {
-  CpuFeatures f;
+  CpuidFacts facts;
   unsigned int eax, ebx, ecx, edx;
-  if (!__get_cpuid(0, &eax, &ebx, &ecx, &edx)) return f;
-  f.amd = ebx == 0x68747541 && edx == 0x69746e65 && ecx == 0x444d4163;  // "Auth" "enti" "cAMD"
-  if (!__get_cpuid(1, &eax, &ebx, &ecx, &edx)) return f;
-  f.sse2 = (edx >> 26) & 1;
-  f.ssse3 = (ecx >> 9) & 1;
-  f.sse41 = (ecx >> 19) & 1;
-  f.sse42 = (ecx >> 20) & 1;
-  f.popcnt = (ecx >> 23) & 1;
-  const bool osxsave = (ecx >> 27) & 1;
-  const bool avx = (ecx >> 28) & 1;
-  unsigned long long xcr0 = 0;
-  if (osxsave) xcr0 = read_xcr0();
-  const bool os_ymm = (xcr0 & 0x6) == 0x6;            // SSE and AVX state
-  const bool os_zmm = os_ymm && (xcr0 & 0xe0) == 0xe0;  // opmask, ZMM_Hi256, Hi16_ZMM
-  if (!__get_cpuid_count(7, 0, &eax, &ebx, &ecx, &edx)) return f;
-  f.avx2 = avx && os_ymm && ((ebx >> 5) & 1);
-  const bool avx512f = (ebx >> 16) & 1;
-  const bool avx512bw = (ebx >> 30) & 1;
-  f.avx512bw = f.avx2 && os_zmm && avx512f && avx512bw;
-  f.avx512vbmi = f.avx512bw && ((ecx >> 1) & 1);
-  f.avx512vbmi2 = f.avx512bw && ((ecx >> 6) & 1);
-  f.avx512cd = f.avx512bw && ((ebx >> 28) & 1);
-  f.avx512dq = f.avx512bw && ((ebx >> 17) & 1);
-  f.avx512vl = f.avx512bw && ((ebx >> 31) & 1);
-  return f;
+  if (!__get_cpuid(0, &eax, &ebx, &ecx, &edx)) return CpuFeatures();
+  facts.max_leaf = eax;
+  facts.vendor_ebx = ebx;
+  facts.vendor_edx = edx;
+  facts.vendor_ecx = ecx;
+  if (facts.max_leaf >= 1 && __get_cpuid(1, &eax, &ebx, &ecx, &edx)) {
+    facts.leaf1_ecx = ecx;
+    facts.leaf1_edx = edx;
+    if ((ecx >> 27) & 1) facts.xcr0 = read_xcr0();  // OSXSAVE: xgetbv is allowed
+  }
+  if (facts.max_leaf >= 7 && __get_cpuid_count(7, 0, &eax, &ebx, &ecx, &edx)) {
+    facts.leaf7_ebx = ebx;
+    facts.leaf7_ecx = ecx;
+  }
+  return decode_cpuid(facts);
 }
 #elif defined(__aarch64__)
 CpuFeatures detect() {
@@ -72,6 +62,36 @@ CpuFeatures detect() { return CpuFeatures(); }
 #endif
 
 }  // namespace
+
+CpuFeatures decode_cpuid(const CpuidFacts& facts) noexcept {
+  CpuFeatures f;
+  f.amd = facts.vendor_ebx == 0x68747541 && facts.vendor_edx == 0x69746e65 &&
+          facts.vendor_ecx == 0x444d4163;  // "Auth" "enti" "cAMD"
+  if (facts.max_leaf < 1) return f;
+  const unsigned ecx1 = facts.leaf1_ecx, edx1 = facts.leaf1_edx;
+  f.sse2 = (edx1 >> 26) & 1;
+  f.ssse3 = (ecx1 >> 9) & 1;
+  f.sse41 = (ecx1 >> 19) & 1;
+  f.sse42 = (ecx1 >> 20) & 1;
+  f.popcnt = (ecx1 >> 23) & 1;
+  const bool osxsave = (ecx1 >> 27) & 1;
+  const bool avx = (ecx1 >> 28) & 1;
+  const unsigned long long xcr0 = osxsave ? facts.xcr0 : 0;
+  const bool os_ymm = (xcr0 & 0x6) == 0x6;            // SSE and AVX state
+  const bool os_zmm = os_ymm && (xcr0 & 0xe0) == 0xe0;  // opmask, ZMM_Hi256, Hi16_ZMM
+  if (facts.max_leaf < 7) return f;
+  const unsigned ebx7 = facts.leaf7_ebx, ecx7 = facts.leaf7_ecx;
+  f.avx2 = avx && os_ymm && ((ebx7 >> 5) & 1);
+  const bool avx512f = (ebx7 >> 16) & 1;
+  const bool avx512bw = (ebx7 >> 30) & 1;
+  f.avx512bw = f.avx2 && os_zmm && avx512f && avx512bw;
+  f.avx512vbmi = f.avx512bw && ((ecx7 >> 1) & 1);
+  f.avx512vbmi2 = f.avx512bw && ((ecx7 >> 6) & 1);
+  f.avx512cd = f.avx512bw && ((ebx7 >> 28) & 1);
+  f.avx512dq = f.avx512bw && ((ebx7 >> 17) & 1);
+  f.avx512vl = f.avx512bw && ((ebx7 >> 31) & 1);
+  return f;
+}
 
 const CpuFeatures& cpu_features() noexcept {
   static const CpuFeatures features = detect();

@@ -25,6 +25,18 @@ struct CpuFeatures {
 // Detected on first call (thread-safe), then cached.
 const CpuFeatures& cpu_features() noexcept;
 
+// The raw x86 facts cpu_features() decodes: the CPUID registers it reads and XCR0. Plain
+// data on every target, so that the decoding rules are tested on any host with the facts of
+// CPUs and operating systems this machine is not (tests/test_dispatch_rules.cpp).
+struct CpuidFacts {
+  unsigned max_leaf = 0;                             // CPUID.0:EAX
+  unsigned vendor_ebx = 0, vendor_edx = 0, vendor_ecx = 0;  // CPUID.0: "Auth" "enti" "cAMD"
+  unsigned leaf1_ecx = 0, leaf1_edx = 0;             // CPUID.1
+  unsigned leaf7_ebx = 0, leaf7_ecx = 0;             // CPUID.(EAX=7, ECX=0)
+  unsigned long long xcr0 = 0;  // what xgetbv reads; ignored unless CPUID.1:ECX.OSXSAVE
+};
+CpuFeatures decode_cpuid(const CpuidFacts& facts) noexcept;
+
 }  // namespace detail
 }  // namespace fastcorner
 

@@ -17,14 +17,15 @@ namespace fastcorner {
 namespace detail {
 namespace {
 
-bool always() { return true; }
-bool has_sse2() { return cpu_features().sse2; }
-bool has_avx2() { return cpu_features().avx2; }
-bool has_avx512bw() { return cpu_features().avx512bw; }
-bool has_avx512vbmi2() {  // VBMI for vpermb, VBMI2 for byte compress and expand
-  return cpu_features().avx512vbmi && cpu_features().avx512vbmi2 && cpu_features().popcnt;
+// What each kernel needs of the CPU: the flags its files are built with.
+bool always(const CpuFeatures&) { return true; }
+bool has_sse2(const CpuFeatures& f) { return f.sse2; }
+bool has_avx2(const CpuFeatures& f) { return f.avx2; }
+bool has_avx512bw(const CpuFeatures& f) { return f.avx512bw; }
+bool has_avx512vbmi2(const CpuFeatures& f) {  // VBMI for vpermb, VBMI2 for byte compress and expand
+  return f.avx512vbmi && f.avx512vbmi2 && f.popcnt;
 }
-bool has_neon() { return cpu_features().neon; }
+bool has_neon(const CpuFeatures& f) { return f.neon; }
 
 
 #ifdef FASTCORNER_WITH_AVX512_VBMI2
@@ -92,8 +93,7 @@ constexpr ClassifyBandFn kXsimdNeon = &xsimd_neon::classify_band;
 constexpr ClassifyBandFn kXsimdNeon = nullptr;
 #endif
 // xsimd's avx512bw architecture is built with -mavx512f/cd/dq/bw.
-bool has_xsimd_avx512() {
-  const CpuFeatures& f = cpu_features();
+bool has_xsimd_avx512(const CpuFeatures& f) {
   return f.avx512bw && f.avx512cd && f.avx512dq;
 }
 
@@ -118,26 +118,23 @@ constexpr ClassifyBandFn kHwyNeon = &hwy_neon::classify_band;
 constexpr ClassifyBandFn kHwyNeon = nullptr;
 #endif
 // Highway's AVX3 target is built with -mavx512f/vl/dq/bw, SSE4 with -msse4.2.
-bool has_hwy_avx3() {
-  const CpuFeatures& f = cpu_features();
-  return f.avx512bw && f.avx512dq && f.avx512vl;
-}
-bool has_sse42() { return cpu_features().sse41 && cpu_features().sse42; }
+bool has_hwy_avx3(const CpuFeatures& f) { return f.avx512bw && f.avx512dq && f.avx512vl; }
+bool has_sse42(const CpuFeatures& f) { return f.sse41 && f.sse42; }
 
 // "hwy": the best Highway target this CPU runs, chosen once, as Highway's own dynamic
 // dispatch would, but through fastcorner's CPU detection (no libhwy needed).
 // (Through a function, so that g++ does not warn that a compiled-in address is never null.)
 constexpr bool compiled(ClassifyBandFn f) { return f != nullptr; }
-ClassifyBandFn best_hwy_target() {
-  if (compiled(kHwyAvx3) && has_hwy_avx3()) return kHwyAvx3;
-  if (compiled(kHwyAvx2) && has_avx2()) return kHwyAvx2;
-  if (compiled(kHwySse4) && has_sse42()) return kHwySse4;
-  if (compiled(kHwyNeon) && has_neon()) return kHwyNeon;
+ClassifyBandFn best_hwy_target(const CpuFeatures& f) {
+  if (compiled(kHwyAvx3) && has_hwy_avx3(f)) return kHwyAvx3;
+  if (compiled(kHwyAvx2) && has_avx2(f)) return kHwyAvx2;
+  if (compiled(kHwySse4) && has_sse42(f)) return kHwySse4;
+  if (compiled(kHwyNeon) && has_neon(f)) return kHwyNeon;
   return nullptr;
 }
-bool has_hwy_target() { return best_hwy_target() != nullptr; }
+bool has_hwy_target(const CpuFeatures& f) { return best_hwy_target(f) != nullptr; }
 [[maybe_unused]] void hwy_best_target(const BandJob& job) {
-  static const ClassifyBandFn target = best_hwy_target();  // once, thread-safe
+  static const ClassifyBandFn target = best_hwy_target(cpu_features());  // once, thread-safe
   target(job);
 }
 // By the preprocessor: a function's address is not a constant expression under -fsanitize.
@@ -205,29 +202,31 @@ constexpr const char* kByAmdRule =
     "avx512-vbmi2 and avx2 on Zen 5";
 constexpr const char* kByEnvironment = "forced by FASTCORNER_KERNEL";
 
-// The best usable kernel, and the rule that chose it (AutoChoice::basis).
-const KernelEntry* best_usable(const char*& basis) {
+// The best kernel usable on a CPU with features f, and the rule that chose it
+// (AutoChoice::basis).
+const KernelEntry* best_usable(const CpuFeatures& f, const char*& basis) {
   // On AMD CPUs with AVX-512 avx512 comes first: on the Zen 5 this project measures, 512-bit
   // byte min/max issue on four ports and a byte compress or expand takes about five cycles,
   // and avx512 measured 1.15 of avx2's speed against avx512-vbmi2's 1.01 (9_16; ahead on 7_12
   // and 5_8 too; docs/kernels-x86.md, twelfth session). The table's order is the Xeon's.
-  if (cpu_features().amd) {
+  if (f.amd) {
     const KernelEntry* k = find_kernel("avx512");
-    if (k != nullptr && k->auto_eligible && usable(*k)) {
+    if (k != nullptr && k->auto_eligible && usable_on(*k, f)) {
       basis = kByAmdRule;
       return k;
     }
   }
   basis = kByPriority;
   for (const KernelEntry& k : kRegistry)
-    if (k.auto_eligible && usable(k)) return &k;
+    if (k.auto_eligible && usable_on(k, f)) return &k;
   return nullptr;  // unreachable: scalar is always usable
 }
 
-AutoChoice choose() {
+}  // namespace
+
+AutoChoice choose_kernel(const CpuFeatures& features, const char* env) noexcept {
   AutoChoice c{nullptr, "", "", ""};
-  c.kernel = best_usable(c.basis);
-  const char* env = std::getenv("FASTCORNER_KERNEL");
+  c.kernel = best_usable(features, c.basis);
   if (env == nullptr || env[0] == '\0' || std::strcmp(env, "auto") == 0) {
     if (env != nullptr) c.requested = env;
     return c;
@@ -239,7 +238,7 @@ AutoChoice choose() {
   else if (k->classify == nullptr)
     c.fallback_reason = "FASTCORNER_KERNEL names a kernel not compiled into this build; "
                         "using the best supported one";
-  else if (!k->supported())
+  else if (!k->supported(features))
     c.fallback_reason = "FASTCORNER_KERNEL names a kernel this CPU cannot run; "
                         "using the best supported one";
   else {
@@ -248,8 +247,6 @@ AutoChoice choose() {
   }
   return c;
 }
-
-}  // namespace
 
 std::size_t registry_size() noexcept { return kRegistrySize; }
 const KernelEntry& registry_entry(std::size_t index) noexcept { return kRegistry[index]; }
@@ -264,8 +261,9 @@ const KernelEntry* find_kernel(const char* name) noexcept {
 StrictNms strict_nms() noexcept {
 #ifdef FASTCORNER_WITH_AVX2
   static const StrictNms chosen =
-      has_avx2() ? StrictNms{&avx2::keep_strict_steps, &avx2::mark_nonzero_steps}
-                 : StrictNms{nullptr, nullptr};
+      has_avx2(cpu_features())
+          ? StrictNms{&avx2::keep_strict_steps, &avx2::mark_nonzero_steps}
+          : StrictNms{nullptr, nullptr};
   return chosen;
 #else
   return StrictNms{nullptr, nullptr};
@@ -273,7 +271,8 @@ StrictNms strict_nms() noexcept {
 }
 
 const AutoChoice& auto_choice() noexcept {
-  static const AutoChoice choice = choose();  // C++11 magic static: once, thread-safe
+  static const AutoChoice choice =  // C++11 magic static: once, thread-safe
+      choose_kernel(cpu_features(), std::getenv("FASTCORNER_KERNEL"));
   return choice;
 }
 

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 
+#include "cpu_features.hpp"
 #include "kernels.hpp"
 
 namespace fastcorner {
@@ -14,7 +15,7 @@ struct KernelEntry {
   const char* name;
   const char* description;
   ClassifyBandFn classify;  // nullptr when not compiled in
-  bool (*supported)();      // can this CPU run it
+  bool (*supported)(const CpuFeatures&);  // can a CPU with these features run it
   bool auto_eligible;       // may "auto" pick it (the reference oracle may not)
   // The default NMS rule and marks for this kernel's frames when it has them at its own
   // width (the 512-bit and the 128-bit kernels); nullptrs: the CPU's choice (strict_nms in
@@ -29,7 +30,12 @@ std::size_t registry_size() noexcept;
 const KernelEntry& registry_entry(std::size_t index) noexcept;
 // nullptr when no kernel has this name.
 const KernelEntry* find_kernel(const char* name) noexcept;
-inline bool usable(const KernelEntry& k) { return k.classify != nullptr && k.supported(); }
+// Can this CPU run k (supported_here), and is it compiled in too (usable)?
+inline bool supported_here(const KernelEntry& k) { return k.supported(cpu_features()); }
+inline bool usable_on(const KernelEntry& k, const CpuFeatures& f) {
+  return k.classify != nullptr && k.supported(f);
+}
+inline bool usable(const KernelEntry& k) { return usable_on(k, cpu_features()); }
 
 // The kernel "auto" means, chosen once (thread-safe): the first usable auto-eligible
 // entry (on AMD CPUs avx512 first), or the one FASTCORNER_KERNEL names if it is usable.
@@ -40,6 +46,9 @@ struct AutoChoice {
   const char* basis;            // which rule chose `kernel` (never empty)
 };
 const AutoChoice& auto_choice() noexcept;
+// The same choice for a CPU with `features` and FASTCORNER_KERNEL set to `env` (nullptr:
+// unset): what auto_choice() computes once for this process, as a plain function.
+AutoChoice choose_kernel(const CpuFeatures& features, const char* env) noexcept;
 
 }  // namespace detail
 }  // namespace fastcorner

@@ -154,7 +154,7 @@ TEST(KernelInfo, SupportedIsTheCpusAnswerCompiledInOrNot) {
   for (std::size_t i = 0; i < fastcorner::kernel_count(); ++i) {
     const fastcorner::KernelInfo k = fastcorner::kernel_info(i);
     SCOPED_TRACE(k.name);
-    EXPECT_EQ(k.supported, fastcorner::detail::registry_entry(i).supported());
+    EXPECT_EQ(k.supported, fastcorner::detail::supported_here(fastcorner::detail::registry_entry(i)));
     const std::string name = k.name;
     if (name == "scalar" || name == "reference" || name == "tree") EXPECT_TRUE(k.supported);
 #if defined(__x86_64__) || defined(__i386__)

@@ -34,7 +34,7 @@ KernelInfo kernel_info(std::size_t index) noexcept {
   const detail::KernelEntry& k = detail::registry_entry(index);
   // supported is the CPU's answer alone, so that a build that leaves a kernel out still
   // says whether this CPU could run it
-  return KernelInfo{k.name, k.description, k.classify != nullptr, k.supported(),
+  return KernelInfo{k.name, k.description, k.classify != nullptr, detail::supported_here(k),
                     detail::auto_choice().kernel == &k};
 }
 

@@ -77,7 +77,8 @@ struct ListSink {
 
 }  // namespace
 
-const KernelEntry* resolve_kernel(const char* name, Check& error) noexcept {
+const KernelEntry* resolve_kernel(const char* name, const CpuFeatures& features,
+                                  Check& error) noexcept {
   if (name == nullptr || std::strcmp(name, "auto") == 0) return auto_choice().kernel;
   const KernelEntry* k = find_kernel(name);
   if (k == nullptr) {
@@ -88,7 +89,7 @@ const KernelEntry* resolve_kernel(const char* name, Check& error) noexcept {
     error = {Status::kernel_unavailable, "this kernel is not compiled into this build"};
     return nullptr;
   }
-  if (!k->supported()) {
+  if (!k->supported(features)) {
     error = {Status::kernel_unavailable, "this CPU cannot run this kernel"};
     return nullptr;
   }
@@ -100,7 +101,7 @@ const KernelEntry* validate_call(const ImageView& image, const Options& options,
   check = validate_image(image);
   if (check.status == Status::ok) check = validate_options(options);
   if (check.status != Status::ok) return nullptr;
-  return resolve_kernel(options.kernel, check);
+  return resolve_kernel(options.kernel, cpu_features(), check);
 }
 
 bool Workspace::reserve(std::size_t strength_cells, std::size_t sad_cells,

@@ -16,10 +16,16 @@ Check validate_image(const ImageView& image) noexcept;
 Check validate_options(const Options& options) noexcept;
 
 struct KernelEntry;
+struct CpuFeatures;
 // Everything a detection call checks before it runs: the image, the options, and the kernel
 // they name (defined in detector.cpp). Returns the kernel, or nullptr with `check` set.
 const KernelEntry* validate_call(const ImageView& image, const Options& options,
                                  Check& check) noexcept;
+// The kernel an Options::kernel name picks on a CPU with `features`: "auto" (or nullptr) is
+// this process's choice (auto_choice), any other name that kernel if it is compiled in and
+// the CPU runs it, else nullptr with `error` set. validate_call passes cpu_features().
+const KernelEntry* resolve_kernel(const char* name, const CpuFeatures& features,
+                                  Check& error) noexcept;
 
 }  // namespace detail
 }  // namespace fastcorner
