@@ -41,10 +41,29 @@ bool opencv_times_only(const fastcorner::Options& o) {
                                            : o.nms == fastcorner::Nms::none);
 }
 
-bool same_keypoints(const std::vector<fastcorner::Keypoint>& a, const std::vector<fastcorner::Keypoint>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i)
+bool same_keypoints(const fastcorner::Keypoint* a, std::size_t n,
+                    const std::vector<fastcorner::Keypoint>& b) {
+  if (n != b.size()) return false;
+  for (std::size_t i = 0; i < n; ++i)
     if (a[i].x != b[i].x || a[i].y != b[i].y || a[i].score != b[i].score) return false;
+  return true;
+}
+bool same_keypoints(const std::vector<fastcorner::Keypoint>& a, const std::vector<fastcorner::Keypoint>& b) {
+  return same_keypoints(a.data(), a.size(), b);
+}
+// The last timed call's output must be the untimed call's: a timed call that failed or
+// was cut short would otherwise still be given a time and a ratio.
+bool timed_output_holds(benchmark::State& state, const fastcorner::Result& r,
+                        const std::vector<fastcorner::Keypoint>& buffer,
+                        const std::vector<fastcorner::Keypoint>& reference) {
+  if (!r.ok()) {
+    state.SkipWithError(r.message);
+    return false;
+  }
+  if (!same_keypoints(buffer.data(), r.found, reference)) {
+    state.SkipWithError("a timed call's keypoints differ from the untimed call's");
+    return false;
+  }
   return true;
 }
 
@@ -85,26 +104,41 @@ void compare_with_opencv(benchmark::State& state, const Frame& frame, fastcorner
   std::size_t cv_found = 0;
   std::unique_ptr<FramePool> pool;
   if (source == FrameSource::memory) pool = std::make_unique<FramePool>(view);
+  bool fastcorner_first = true;
   for (auto _ : state) {
     // each contender's own frame: the same one, or from memory a copy no one has read yet
     const fastcorner::ImageView fc_view = pool ? pool->next() : view;
     const fastcorner::ImageView cv_view = pool ? pool->next() : view;
     const fastcorner::ImageView floor_view = pool ? pool->next() : view;
-    const Clock::time_point t0 = Clock::now();
-    r = detector.detect(fc_view, options, buffer.data(), buffer.size());
-    const Clock::time_point t1 = Clock::now();
-    if (with_cv) cv_found = cv.detect(cv_view, options.threshold, nms, options.pattern);
+    // fastcorner and cv::FAST take turns to go first, so that neither always runs after
+    // the same code (what the other left in the caches and the predictors)
+    Clock::time_point t_fc0, t_fc1, t_cv0, t_cv1;
+    auto run_fastcorner = [&] {
+      t_fc0 = Clock::now();
+      r = detector.detect(fc_view, options, buffer.data(), buffer.size());
+      t_fc1 = Clock::now();
+    };
+    auto run_cv = [&] {
+      t_cv0 = Clock::now();
+      cv_found = cv.detect(cv_view, options.threshold, nms, options.pattern);
+      t_cv1 = Clock::now();
+    };
+    if (fastcorner_first || !with_cv) run_fastcorner();
+    if (with_cv) run_cv();
+    if (!fastcorner_first && with_cv) run_fastcorner();
+    fastcorner_first = !fastcorner_first;
     const Clock::time_point t2 = Clock::now();
     benchmark::DoNotOptimize(sum_pixels(floor_view.data, floor_view.width, floor_view.height, floor_view.stride));
     const Clock::time_point t3 = Clock::now();
-    fc_s.push_back(seconds_between(t0, t1));
+    fc_s.push_back(seconds_between(t_fc0, t_fc1));
     floor_s.push_back(seconds_between(t2, t3));
     if (with_cv) {
-      cv_s.push_back(seconds_between(t1, t2));
+      cv_s.push_back(seconds_between(t_cv0, t_cv1));
       ratio.push_back(cv_s.back() / fc_s.back());
     }
   }
   if (with_cv) OpenCvFast::configure(true);
+  if (!timed_output_holds(state, r, buffer, reference)) return;
 
   const double fc = median(fc_s), fl = median(floor_s);
   state.counters["ms"] = 1e3 * fc;
@@ -150,6 +184,8 @@ void compare_threads(benchmark::State& state, const Frame& frame, fastcorner::Op
     return;
   }
   const bool identical = same_keypoints(want, got);
+  // the timed calls' outputs (checked after the loop), and the yardstick's bands' own
+  std::vector<fastcorner::Keypoint> one_out(want.size() + 1024), many_out(want.size() + 1024);
   std::vector<fastcorner::Keypoint> buffer(want.size() + 1024), other(want.size() + 1024);
   // The yardstick for what this machine can give a second thread right now: the frame cut
   // in `threads` row bands, each on a std::thread started for this frame (detect_rows).
@@ -165,13 +201,19 @@ void compare_threads(benchmark::State& state, const Frame& frame, fastcorner::Op
     for (std::thread& w : workers) w.join();
   };
   spawned_bands();
+  // One-thread frame, two-thread frame and yardstick in turn, every iteration. The pool's
+  // helpers spin (with a pause) between the two-thread frames, beside the one-thread one:
+  // on this machine a thread spinning so on the other vCPU left a one-thread frame's time
+  // unchanged (tools/spinning_neighbour: 0.995 to 1.001 on 14 frames, twenty-seventh
+  // session, docs/benchmarks.md), and blocks of each, timed apart, were far noisier.
   std::vector<double> one_s, many_s, spawn_s, ratio, spawn_ratio;
   for (std::vector<double>* v : {&one_s, &many_s, &spawn_s, &ratio, &spawn_ratio}) v->reserve(1024);
+  fastcorner::Result r_many = rn, r_one = r1;
   for (auto _ : state) {
     const Clock::time_point t0 = Clock::now();
-    benchmark::DoNotOptimize(one.detect(view, options, buffer.data(), buffer.size()).found);
+    r_one = one.detect(view, options, one_out.data(), one_out.size());
     const Clock::time_point t1 = Clock::now();
-    benchmark::DoNotOptimize(many.detect(view, parallel, buffer.data(), buffer.size()).found);
+    r_many = many.detect(view, parallel, many_out.data(), many_out.size());
     const Clock::time_point t2 = Clock::now();
     spawned_bands();
     const Clock::time_point t3 = Clock::now();
@@ -181,6 +223,9 @@ void compare_threads(benchmark::State& state, const Frame& frame, fastcorner::Op
     ratio.push_back(one_s.back() / many_s.back());
     spawn_ratio.push_back(one_s.back() / spawn_s.back());
   }
+  if (!timed_output_holds(state, r_one, one_out, want) ||
+      !timed_output_holds(state, r_many, many_out, got))
+    return;
   const std::string n = std::to_string(threads);
   state.counters["ms_1t"] = 1e3 * median(one_s);
   state.counters["ms_" + n + "t"] = 1e3 * median(many_s);

@@ -52,6 +52,12 @@ def parse(results):
     return rows
 
 
+def errored(results):
+    """The cases that reported an error: no row of theirs is in any table or mean."""
+    return [(re.sub(r"/real_time$", "", b["name"]), b.get("error_message", ""))
+            for b in results.get("benchmarks", []) if b.get("error_occurred")]
+
+
 def fmt(value, digits=2):
     if value is None:
         return "-"
@@ -72,7 +78,7 @@ def ratio_cell(row):
         return "-"
     if row.get("identical") != 1:
         return "**mismatch** (no ratio)"
-    return f"{row['speedup']:.2f}x"
+    return f"{down(row['speedup'])}x"
 
 
 def headline_table(rows):
@@ -100,14 +106,16 @@ def thread_table(rows):
     for r in sorted(rows, key=lambda r: (r["parts"][1], size_key(r["parts"][2]))):
         lines.append(
             f"| {r['parts'][1]} | {r['parts'][2]} | {r['keypoints']:.0f} | {fmt(r['ms_1t'], 3)} | "
-            f"{fmt(r.get('ms_2t'), 3)} | {r['speedup']:.2f}x | {fmt(r.get('ms_spawned'), 3)} | "
+            f"{fmt(r.get('ms_2t'), 3)} | {down(r['speedup'])}x | {fmt(r.get('ms_spawned'), 3)} | "
             f"{fmt(r.get('speedup_spawned'))}x | {'yes' if r.get('identical') == 1 else '**no**'} |"
         )
-    speedups = [r["speedup"] for r in rows if "speedup" in r]
+    speedups = [r["speedup"] for r in rows if "speedup" in r and r.get("identical") == 1]
+    differ = sum(1 for r in rows if r.get("identical") != 1)
     if speedups:
         lines += ["", f"Two threads against one: geomean {down(geomean(speedups))}x, lowest "
                   f"{down(min(speedups))}x; {sum(v >= 1.8 for v in speedups)} of {len(speedups)} "
-                  f"frames at 1.8x or more (from the unrounded ratios)."]
+                  f"frames at 1.8x or more (from the unrounded ratios)"
+                  + (f"; {differ} frame(s) whose outputs differ left out." if differ else ".")]
     return lines
 
 
@@ -345,6 +353,11 @@ def main():
           ]
     if args.note:
         md.append(f"- {args.note}.")
+    failed = errored(results)
+    if failed:
+        md.append(f"- **{len(failed)} case(s) reported an error and are left out of every table "
+                  "and mean:** " + "; ".join(f"`{n}` ({m})" for n, m in failed) + ".")
+        print(f"bench_report.py: {len(failed)} case(s) reported an error", file=sys.stderr)
     md.append("")
     if "headline" in by_family:
         md += ["### fastcorner (default kernel) vs cv::FAST", "",

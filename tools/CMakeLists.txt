@@ -1,5 +1,5 @@
 # Developer tools: the decision-tree trainer, the ring-count table, the repeatability
-# evaluation, the whole-detector loop and the stages' pass rates. None of them is part of
+# evaluation, the whole-detector loop, the stages' pass rates and the spinning-neighbour check. None of them is part of
 # the library.
 
 # The trainer must build even when the generated trees in src/tree/ are missing or broken
@@ -40,6 +40,11 @@ if(TARGET fastcorner_imageio)
   target_include_directories(stage_rates PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(stage_rates PRIVATE FASTCORNER_BENCH_IMAGEIO)
   target_link_libraries(stage_rates PRIVATE fastcorner fastcorner_imageio)
+  # Whether a pause-spinning thread on the other CPU slows a frame (docs/benchmarks.md, threads).
+  add_executable(spinning_neighbour spinning_neighbour.cpp ${PROJECT_SOURCE_DIR}/bench/photographs.cpp)
+  target_include_directories(spinning_neighbour PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(spinning_neighbour PRIVATE FASTCORNER_BENCH_IMAGEIO)
+  target_link_libraries(spinning_neighbour PRIVATE fastcorner fastcorner_imageio Threads::Threads)
 endif()
 
 # The repeatability evaluation needs Eigen; OpenCV (FAST and Harris for comparison) is optional.

@@ -9,7 +9,8 @@
 // 5_8 with FASTCORNER_AB_PATTERN=5_8. Each photograph at its own size and resampled to
 // 1920x1080 by the benchmark's own code (bench/photographs.cpp), so the frames are the
 // harness's; per frame, the first quartile of each side's per-frame times and their ratio,
-// then the geometric mean of the ratios. The two strength maps must be identical.
+// then the geometric mean of the ratios. The two strength maps must be identical, band by
+// band (same_maps, untimed).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -51,6 +52,37 @@ double run_frame(Entry entry, fastcorner::detail::BandJob job, std::vector<std::
     entry(job);
   }
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Untimed: both kernels band by band, each into its own map and marks (cleared before each
+// band), the maps compared after every band. (The timed runs reuse one band's map, so a
+// comparison after them would see only the last band.) True when every band is the same.
+bool same_maps(Entry old_entry, Entry new_entry, fastcorner::detail::BandJob job, std::size_t map_size,
+               std::size_t mark_words, int height) {
+  std::vector<std::uint8_t> old_map(map_size), new_map(map_size);
+  std::vector<std::uint64_t> old_marks(mark_words), new_marks(mark_words);
+  for (int y = job.radius; y < height - job.radius; y += 16) {
+    job.y_begin = y;
+    job.y_end = std::min(y + 16, height - job.radius);
+    std::fill(old_map.begin(), old_map.end(), 0xa5);  // what a kernel leaves unwritten differs
+    std::fill(new_map.begin(), new_map.end(), 0x5a);
+    std::fill(old_marks.begin(), old_marks.end(), 0);
+    std::fill(new_marks.begin(), new_marks.end(), 0);
+    job.strength = old_map.data() + 64;
+    job.nonzero_steps = old_marks.data();
+    old_entry(job);
+    job.strength = new_map.data() + 64;
+    job.nonzero_steps = new_marks.data();
+    new_entry(job);
+    const int x_begin = job.radius, x_end = job.width - job.radius;
+    for (int r = 0; r < job.y_end - job.y_begin; ++r) {
+      const std::uint8_t* a = old_map.data() + 64 + r * job.strength_stride;
+      const std::uint8_t* b = new_map.data() + 64 + r * job.strength_stride;
+      if (std::memcmp(a + x_begin, b + x_begin, static_cast<std::size_t>(x_end - x_begin)) != 0)
+        return false;
+    }
+  }
+  return true;
 }
 
 double first_quartile(std::vector<double> v) {
@@ -112,7 +144,7 @@ int main(int argc, char** argv) {
       new_times.push_back(run_frame(new_entry, job, new_map, image.height));
       if (k % 2 != 0) old_times.push_back(run_frame(old_entry, job, old_map, image.height));
     }
-    const bool same = std::memcmp(old_map.data(), new_map.data(), old_map.size()) == 0;
+    const bool same = same_maps(old_entry, new_entry, job, old_map.size(), marks.size(), image.height);
     mismatches += !same;
     const double old_s = first_quartile(old_times), new_s = first_quartile(new_times);
     log_sum += std::log(new_s / old_s);
