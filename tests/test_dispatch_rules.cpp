@@ -104,6 +104,11 @@ TEST(DecodeCpuid, NoLeavesNoFeatures) {
   EXPECT_FALSE(f.sse2);
   EXPECT_FALSE(f.avx2);
   EXPECT_FALSE(f.amd);
+  // registers beyond the highest leaf are not CPUID's answer, whatever they hold
+  CpuidFacts only_leaf0 = haswell();
+  only_leaf0.max_leaf = 0;
+  const CpuFeatures g = decode_cpuid(only_leaf0);
+  EXPECT_FALSE(g.sse2 || g.avx2 || g.popcnt);
 }
 
 TEST(DecodeCpuid, TheVendorStringDecidesAmd) {

@@ -44,7 +44,7 @@ if(TARGET fastcorner_imageio)
   add_executable(spinning_neighbour spinning_neighbour.cpp ${PROJECT_SOURCE_DIR}/bench/photographs.cpp)
   target_include_directories(spinning_neighbour PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(spinning_neighbour PRIVATE FASTCORNER_BENCH_IMAGEIO)
-  target_link_libraries(spinning_neighbour PRIVATE fastcorner fastcorner_imageio Threads::Threads)
+  target_link_libraries(spinning_neighbour PRIVATE fastcorner fastcorner_imageio)
 endif()
 
 # The repeatability evaluation needs Eigen; OpenCV (FAST and Harris for comparison) is optional.

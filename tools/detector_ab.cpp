@@ -13,8 +13,8 @@
 // iteration by iteration, in both orders: a burst of load on a shared machine slows both
 // sides of a ratio alike, where separate runs of two binaries differ by more than most
 // changes. Every timed frame comes right after a cv::FAST call on the same frame, as in the
-// harness (bench/comparison_cases.cpp, where fastcorner and cv::FAST take turns and the floor's
-// read comes between iterations): a detector timed on the same frame again and again
+// harness's iterations where cv::FAST goes first (bench/comparison_cases.cpp: there the two
+// take turns, and the floor's read comes between iterations): a detector timed on the same frame again and again
 // finds the branch predictor trained on that frame, and in the eleventh session that hid 10
 // to 30% of the NMS's cost (docs/kernels-x86.md).
 //

@@ -57,6 +57,8 @@ double run_frame(Entry entry, fastcorner::detail::BandJob job, std::vector<std::
 // Untimed: both kernels band by band, each into its own map and marks (cleared before each
 // band), the maps compared after every band. (The timed runs reuse one band's map, so a
 // comparison after them would see only the last band.) True when every band is the same.
+// The marks are not compared (a revision from before them leaves them clear); the test
+// suite checks each marking kernel's (tests/test_suppress.cpp).
 bool same_maps(Entry old_entry, Entry new_entry, fastcorner::detail::BandJob job, std::size_t map_size,
                std::size_t mark_words, int height) {
   std::vector<std::uint8_t> old_map(map_size), new_map(map_size);
