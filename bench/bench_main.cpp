@@ -5,6 +5,8 @@
 //   threads/<photo>/<size>         1 vs 2 threads (frames of 2 MP and more)
 //   matrix/<kernel>/<pattern>/<nms|nonms>/<photo>/<size>   every usable kernel, every pattern
 //   baseline/sse2/<photo>/<size>   the sse2 kernel vs cv::FAST with setUseOptimized(false)
+//   pairs/<kernel>/<twin>/<photo>/<size>   two kernels in the same iterations (9_16): a 512-bit
+//                                  kernel against avx2, a portable kernel against its twin
 //
 // Without --benchmark_filter only headline/, memory/ and threads/ run (a few minutes); pass a filter
 // for the rest, e.g. --benchmark_filter='^matrix/avx2/9_16/'. Kernels come from
@@ -79,6 +81,27 @@ void register_all(const std::vector<Frame>& frames) {
           compare_with_opencv(s, f, headline, "sse2", OpenCvMode::baseline);
         }));
       }
+  }
+  // The issues' kernel-against-kernel bars (#5), each pair timed in the same iterations.
+  static const char* const kPairs[][2] = {
+      {"avx512", "avx2"},         {"avx512-vbmi2", "avx2"},  {"xsimd-avx2", "avx2"},
+      {"hwy-avx2", "avx2"},       {"xsimd-avx512", "avx512"}, {"hwy-avx3", "avx512"},
+      {"xsimd-sse2", "sse2"},     {"hwy-sse4", "sse2"},       {"xsimd-neon", "neon"},
+      {"hwy-neon", "neon"}};
+  auto usable = [&](const char* name) {
+    for (const std::string& k : kernels)
+      if (k == name) return true;
+    return false;
+  };
+  for (const auto& pair : kPairs) {
+    if (!usable(pair[0]) || !usable(pair[1])) continue;
+    const std::string kernel = pair[0], twin = pair[1];
+    for (const Frame& f : frames) {
+      const std::string name = "pairs/" + kernel + "/" + twin + "/" + f.photo + "/" + f.size;
+      add(benchmark::RegisterBenchmark(name.c_str(), [&f, headline, kernel, twin](benchmark::State& s) {
+        compare_kernels(s, f, headline, kernel, twin);
+      }));
+    }
   }
 }
 

@@ -240,4 +240,62 @@ void compare_threads(benchmark::State& state, const Frame& frame, fastcorner::Op
                  (identical ? "" : " OUTPUT DIFFERS"));
 }
 
+void compare_kernels(benchmark::State& state, const Frame& frame, fastcorner::Options options,
+                     const std::string& kernel, const std::string& twin) {
+  const fastcorner::ImageView view = frame.view();
+  fastcorner::Options other = options;
+  options.kernel = kernel.c_str();
+  other.kernel = twin.c_str();
+  fastcorner::Detector mine, theirs;
+  std::vector<fastcorner::Keypoint> want, got;
+  const fastcorner::Result r1 = mine.detect(view, options, want);
+  const fastcorner::Result r2 = theirs.detect(view, other, got);
+  if (!r1.ok() || !r2.ok()) {
+    state.SkipWithError(r1.ok() ? r2.message : r1.message);
+    return;
+  }
+  if (!same_keypoints(want, got)) {
+    state.SkipWithError("the two kernels' keypoints differ");
+    return;
+  }
+  std::vector<fastcorner::Keypoint> mine_out(want.size() + 1024), theirs_out(want.size() + 1024);
+  const bool nms = options.nms != fastcorner::Nms::none;
+  const bool with_cv = OpenCvFast::available();
+  OpenCvFast cv;
+  if (with_cv) OpenCvFast::configure(true);
+  std::vector<double> mine_s, theirs_s, ratio;
+  for (std::vector<double>* v : {&mine_s, &theirs_s, &ratio}) v->reserve(1024);
+  fastcorner::Result rm = r1, rt = r2;
+  bool mine_first = true;
+  for (auto _ : state) {
+    auto timed = [&](fastcorner::Detector& d, const fastcorner::Options& o,
+                     std::vector<fastcorner::Keypoint>& out, fastcorner::Result& r) {
+      if (with_cv) cv.detect(view, options.threshold, nms, options.pattern);
+      const Clock::time_point t0 = Clock::now();
+      r = d.detect(view, o, out.data(), out.size());
+      return seconds_between(t0, Clock::now());
+    };
+    double a, b;
+    if (mine_first) {
+      a = timed(mine, options, mine_out, rm);
+      b = timed(theirs, other, theirs_out, rt);
+    } else {
+      b = timed(theirs, other, theirs_out, rt);
+      a = timed(mine, options, mine_out, rm);
+    }
+    mine_first = !mine_first;
+    mine_s.push_back(a);
+    theirs_s.push_back(b);
+    ratio.push_back(b / a);
+  }
+  if (!timed_output_holds(state, rm, mine_out, want) || !timed_output_holds(state, rt, theirs_out, got))
+    return;
+  state.counters["ms"] = 1e3 * median(mine_s);
+  state.counters["twin_ms"] = 1e3 * median(theirs_s);
+  state.counters["vs_twin"] = median(ratio);
+  state.counters["keypoints"] = static_cast<double>(want.size());
+  state.SetLabel(std::string(rm.kernel) + " vs " + rt.kernel + " " + std::to_string(frame.width) +
+                 "x" + std::to_string(frame.height));
+}
+
 }  // namespace fastcorner_bench

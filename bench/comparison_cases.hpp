@@ -40,6 +40,15 @@ void compare_with_opencv(benchmark::State& state, const Frame& frame,
 void compare_threads(benchmark::State& state, const Frame& frame, fastcorner::Options options,
                      const std::string& kernel, int threads);
 
+// Two kernels on the same frame and options in the same iterations, taking turns to go
+// first, each timed frame right after an untimed cv::FAST call on it where OpenCV is built in
+// (as the matrix's frames follow one): the ratio of two kernels without the minutes between
+// their matrix cases, in which a shared machine's speed moves. Counters: ms, twin_ms,
+// vs_twin (median of the paired twin / kernel times: above 1, `kernel` is faster),
+// keypoints; the two outputs must be identical (else an error).
+void compare_kernels(benchmark::State& state, const Frame& frame, fastcorner::Options options,
+                     const std::string& kernel, const std::string& twin);
+
 }  // namespace fastcorner_bench
 
 #endif

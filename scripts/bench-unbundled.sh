@@ -30,7 +30,7 @@ echo "== building the harness in $build/"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DFASTCORNER_BUILD_TESTS=OFF >/dev/null
 cmake --build "$build" -j"$(nproc)" --target fastcorner_bench >/dev/null
 frames='([0-9]+x[0-9]+-own|1920x1080)'
-filter="^matrix/(avx2|avx512|avx512-vbmi2|sse2)/9_16/nms/[^/]+/$frames\$|^matrix/(avx2|avx512)/(7_12|5_8)/nms/[^/]+/$frames\$|^baseline/sse2/[^/]+/$frames\$"
+filter="^matrix/(avx2|avx512|avx512-vbmi2|sse2)/9_16/nms/[^/]+/$frames\$|^matrix/(avx2|avx512)/(7_12|5_8)/nms/[^/]+/$frames\$|^baseline/sse2/[^/]+/$frames\$|^pairs/(avx512|avx512-vbmi2)/avx2/[^/]+/$frames\$"
 load_before=$(cut -d' ' -f1-3 /proc/loadavg)
 echo "== $build/bench/fastcorner_bench on $dir/photos (a few minutes)"
 "$build/bench/fastcorner_bench" --images="$dir/photos" --benchmark_filter="$filter" \

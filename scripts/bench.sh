@@ -18,7 +18,7 @@ echo "== building the harness in $build/"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DFASTCORNER_BUILD_TESTS=OFF >/dev/null
 cmake --build "$build" -j"$(nproc)" --target fastcorner_bench >/dev/null
 frames='([0-9]+x[0-9]+-own|1920x1080)'
-filter="^(headline|memory|threads)/|^matrix/[^/]+/9_16/nms/[^/]+/$frames\$|^matrix/(sse2|avx2|avx512|avx512-vbmi2)/(7_12|5_8)/nms/[^/]+/$frames\$|^baseline/sse2/[^/]+/$frames\$"
+filter="^(headline|memory|threads)/|^matrix/[^/]+/9_16/nms/[^/]+/$frames\$|^matrix/(sse2|avx2|avx512|avx512-vbmi2)/(7_12|5_8)/nms/[^/]+/$frames\$|^baseline/sse2/[^/]+/$frames\$|^pairs/[^/]+/[^/]+/[^/]+/$frames\$"
 mkdir -p out
 load_before=$(cut -d' ' -f1-3 /proc/loadavg)
 echo "== $build/bench/fastcorner_bench (a few minutes)"

@@ -257,6 +257,23 @@ def bars_table(matrix, baseline):
     return lines
 
 
+def pairs_table(pairs):
+    """Kernel against kernel (pairs/ cases), photographs at their own size and 1920x1080."""
+    frames = lambda size: size.endswith("-own") or size == "1920x1080"
+    rows = [r for r in pairs if frames(r["parts"][4]) and "vs_twin" in r]
+    lines = ["| kernel | against | speed ratio: geomean (slowest frame, fastest frame) | frames |",
+             "|---|---|---:|---:|"]
+    order = []
+    for r in rows:
+        if (r["parts"][1], r["parts"][2]) not in order:
+            order.append((r["parts"][1], r["parts"][2]))
+    for kernel, twin in order:
+        values = [r["vs_twin"] for r in rows if (r["parts"][1], r["parts"][2]) == (kernel, twin)]
+        lines.append(f"| {kernel} | {twin} | {down(geomean(values))} ({down(min(values))}, "
+                     f"{down(max(values))}) | {len(values)} |")
+    return lines
+
+
 PALETTE = ["#1b6ca8", "#e07b00", "#2e8b57", "#b03060", "#6a5acd", "#8b6914", "#008b8b",
            "#cd5c5c", "#4682b4", "#9acd32", "#d2691e", "#708090", "#ff1493", "#556b2f"]
 OPENCV_COLOUR = "#444444"
@@ -408,6 +425,15 @@ def main():
                "frame: each speed-up is paired in its own iterations, while two kernels' cases "
                "run minutes apart on a machine that may be shared.", ""]
         md += bars_table(by_family["matrix"], by_family.get("baseline", [])) + [""]
+    if "pairs" in by_family:
+        md += ["### Kernel against kernel, timed in the same iterations", "",
+               "9_16, t=20, strict NMS, one thread: the two kernels on the same frame in each "
+               "iteration, taking turns to go first, each timed frame right after an untimed "
+               "cv::FAST call on it; the speed ratio is the median of the paired times (the "
+               "other kernel's over this one's: above 1, this kernel is faster), over the "
+               "photographs at their own size and at 1920x1080, rounded down. Unlike the "
+               "column above, no minutes pass between the two sides.", ""]
+        md += pairs_table(by_family["pairs"]) + [""]
     if "baseline" in by_family:
         md += ["### sse2 kernel vs cv::FAST's SSE2 path (cv::setUseOptimized(false))", ""]
         md += baseline_table(by_family["baseline"]) + [""]
