@@ -81,23 +81,17 @@ CpuidFacts ice_lake() {
   f.leaf7_ecx = kVbmi | kVbmi2;
   return f;
 }
+// The same CPU with AMD's vendor string.
+CpuidFacts as_amd(CpuidFacts f) {
+  const CpuidFacts a = amd();
+  f.vendor_ebx = a.vendor_ebx;
+  f.vendor_edx = a.vendor_edx;
+  f.vendor_ecx = a.vendor_ecx;
+  return f;
+}
 // Zen 3: AVX2 only. Zen 4 and 5: the AVX-512 of Ice Lake.
-CpuidFacts zen3() {
-  CpuidFacts f = haswell();
-  const CpuidFacts a = amd();
-  f.vendor_ebx = a.vendor_ebx;
-  f.vendor_edx = a.vendor_edx;
-  f.vendor_ecx = a.vendor_ecx;
-  return f;
-}
-CpuidFacts zen4() {
-  CpuidFacts f = ice_lake();
-  const CpuidFacts a = amd();
-  f.vendor_ebx = a.vendor_ebx;
-  f.vendor_edx = a.vendor_edx;
-  f.vendor_ecx = a.vendor_ecx;
-  return f;
-}
+CpuidFacts zen3() { return as_amd(haswell()); }
+CpuidFacts zen4() { return as_amd(ice_lake()); }
 
 TEST(DecodeCpuid, NoLeavesNoFeatures) {
   const CpuFeatures f = decode_cpuid(CpuidFacts());
