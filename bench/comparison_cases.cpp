@@ -123,9 +123,10 @@ void compare_with_opencv(benchmark::State& state, const Frame& frame, fastcorner
       cv_found = cv.detect(cv_view, options.threshold, nms, options.pattern);
       t_cv1 = Clock::now();
     };
-    if (fastcorner_first || !with_cv) run_fastcorner();
-    if (with_cv) run_cv();
-    if (!fastcorner_first && with_cv) run_fastcorner();
+    const bool cv_first = with_cv && !fastcorner_first;
+    if (cv_first) run_cv();
+    run_fastcorner();
+    if (with_cv && !cv_first) run_cv();
     fastcorner_first = !fastcorner_first;
     const Clock::time_point t2 = Clock::now();
     benchmark::DoNotOptimize(sum_pixels(floor_view.data, floor_view.width, floor_view.height, floor_view.stride));

@@ -37,20 +37,14 @@ constexpr unsigned kVbmi = 1u << 1, kVbmi2 = 1u << 6;  // leaf 7 ECX
 // XCR0: x87, SSE, AVX; then opmask, ZMM_Hi256, Hi16_ZMM
 constexpr unsigned long long kXcr0Ymm = 0x7, kXcr0Zmm = 0xe7;
 
-CpuidFacts intel() {
-  CpuidFacts f;
-  f.vendor_ebx = 0x756e6547;  // "Genu" "ineI" "ntel"
-  f.vendor_edx = 0x49656e69;
-  f.vendor_ecx = 0x6c65746e;
+// f with the vendor string of CPUID.0 (EBX, EDX, ECX)
+CpuidFacts with_vendor(CpuidFacts f, unsigned ebx, unsigned edx, unsigned ecx) {
+  f.vendor_ebx = ebx;
+  f.vendor_edx = edx;
+  f.vendor_ecx = ecx;
   return f;
 }
-CpuidFacts amd() {
-  CpuidFacts f;
-  f.vendor_ebx = 0x68747541;  // "Auth" "enti" "cAMD"
-  f.vendor_edx = 0x69746e65;
-  f.vendor_ecx = 0x444d4163;
-  return f;
-}
+CpuidFacts intel() { return with_vendor(CpuidFacts(), 0x756e6547, 0x49656e69, 0x6c65746e); }  // "GenuineIntel"
 // The first x86-64 CPUs: SSE2 and nothing the kernels need beyond it, no leaf 7.
 CpuidFacts baseline_x86_64() {
   CpuidFacts f = intel();
@@ -82,12 +76,8 @@ CpuidFacts ice_lake() {
   return f;
 }
 // The same CPU with AMD's vendor string.
-CpuidFacts as_amd(CpuidFacts f) {
-  const CpuidFacts a = amd();
-  f.vendor_ebx = a.vendor_ebx;
-  f.vendor_edx = a.vendor_edx;
-  f.vendor_ecx = a.vendor_ecx;
-  return f;
+CpuidFacts as_amd(const CpuidFacts& f) {
+  return with_vendor(f, 0x68747541, 0x69746e65, 0x444d4163);  // "AuthenticAMD"
 }
 // Zen 3: AVX2 only. Zen 4 and 5: the AVX-512 of Ice Lake.
 CpuidFacts zen3() { return as_amd(haswell()); }
