@@ -117,7 +117,7 @@ bool parse_detect(int argc, char** argv, int first, DetectArguments& d, std::str
       }
       value = argv[++i];
       // `--output --quiet` is a forgotten value, not a file named --quiet
-      if (value.size() > 2 && value.compare(0, 2, "--") == 0) {
+      if (value.compare(0, 2, "--") == 0) {
         error = "option " + flag + " needs a value, not the option '" + value + "' (write " + flag +
                 "=" + value + " to mean that value)";
         return false;
@@ -157,7 +157,7 @@ bool parse_detect(int argc, char** argv, int first, DetectArguments& d, std::str
       d.overlay_path = value;
     } else if (flag == "--repeat") {
       if (!parse_int(value, 1, 1000000, d.repeat))
-        return bad_value(flag, value, "an integer >= 1", error);
+        return bad_value(flag, value, "an integer 1..1000000", error);
     }
   }
   if (d.image_path.empty()) {
@@ -233,20 +233,13 @@ bool parse_arguments(int argc, char** argv, Arguments& out, std::string& error) 
     return false;
   }
   std::string command = argv[1];
-  if (command == "--help" || command == "-h" || command == "help") {
-    out.command = Command::help;
-    return true;
-  }
-  if (command == "--version") {
-    out.command = Command::version;
-    return true;
-  }
-  if (command == "kernels") {
+  const bool help = command == "--help" || command == "-h" || command == "help";
+  if (help || command == "--version" || command == "kernels") {
     if (argc > 2) {
-      error = std::string("unexpected argument '") + argv[2] + "' after kernels";
+      error = std::string("unexpected argument '") + argv[2] + "' after " + command;
       return false;
     }
-    out.command = Command::kernels;
+    out.command = help ? Command::help : command == "kernels" ? Command::kernels : Command::version;
     return true;
   }
   if (command == "detect") {

@@ -416,9 +416,35 @@ std::uint64_t read_be32(const std::uint8_t* b, std::size_t at) {
          std::uint64_t{b[at + 2]} << 8 | b[at + 3];
 }
 
+#ifdef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
+constexpr bool kFuzzingBuild = true;
+#else
+constexpr bool kFuzzingBuild = false;
+#endif
+
+// PNG's CRC-32 (the reflected polynomial 0xedb88320, as in zlib) of `size` bytes.
+std::uint32_t png_crc(const std::uint8_t* bytes, std::size_t size) {
+  struct Table {
+    std::uint32_t entry[256];
+    Table() {
+      for (std::uint32_t n = 0; n < 256; ++n) {
+        std::uint32_t c = n;
+        for (int k = 0; k < 8; ++k) c = c & 1 ? 0xedb88320u ^ (c >> 1) : c >> 1;
+        entry[n] = c;
+      }
+    }
+  };
+  static const Table table;
+  std::uint32_t c = 0xffffffffu;
+  for (std::size_t i = 0; i < size; ++i) c = table.entry[(c ^ bytes[i]) & 0xff] ^ (c >> 8);
+  return c ^ 0xffffffffu;
+}
+
 // stb_image grows its buffer to a PNG chunk's declared length before it reads the chunk, so
 // a few bytes declaring a 2 GiB IDAT made it allocate 2 GiB (found by
-// tests/fuzz/fuzz_decode.cpp). Every chunk up to IEND must lie inside the file.
+// tests/fuzz/fuzz_decode.cpp). Every chunk up to IEND must lie inside the file, and its CRC
+// must match (stb checks none: a flipped byte in IDAT decoded as an image of damaged pixels;
+// libpng, and so cv::imread, refuses such a file).
 // `transparency` is set when a tRNS chunk comes before the first IDAT: stb then adds an
 // alpha channel to gray and RGB images, which the decoder's size limit counts.
 bool png_chunks_fit(const std::uint8_t* b, std::size_t size, bool& transparency, std::string& error) {
@@ -430,6 +456,14 @@ bool png_chunks_fit(const std::uint8_t* b, std::size_t size, bool& transparency,
     if (length + 12 > size - at) {
       error = "truncated or corrupt PNG (a chunk of " + to_text(length) + " bytes with " +
               to_text(size - at - 8) + " left in the file)";
+      return false;
+    }
+    const std::size_t data_end = at + 8 + static_cast<std::size_t>(length);
+    // (Not in the fuzzer's build, which would otherwise spend its mutations on the CRCs and
+    // never reach stb_image; the usual libFuzzer convention, as libpng's fuzzer does.)
+    if (!kFuzzingBuild && png_crc(b + at + 4, static_cast<std::size_t>(length) + 4) != read_be32(b, data_end)) {
+      error = "corrupt PNG (the CRC of its " + std::string(reinterpret_cast<const char*>(b + at + 4), 4) +
+              " chunk at byte " + to_text(at) + " does not match)";
       return false;
     }
     if (std::memcmp(b + at + 4, "IEND", 4) == 0) break;

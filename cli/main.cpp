@@ -101,6 +101,16 @@ double median(std::vector<double> values) {
 int run_detect(DetectArguments& a) {
   a.options.kernel = a.kernel.c_str();
 
+  // Outputs that would replace each other or the image itself: the run would succeed and
+  // lose one of them.
+  if (!a.output_path.empty() && !a.overlay_path.empty() && io::same_file(a.output_path, a.overlay_path))
+    return usage_error("--output and --overlay name the same file '" + a.output_path + "'");
+  for (const std::string* output : {&a.output_path, &a.overlay_path}) {
+    if (!output->empty() && io::same_file(*output, a.image_path))
+      return usage_error(std::string(output == &a.output_path ? "--output" : "--overlay") + " '" + *output +
+                         "' is the input image");
+  }
+
   io::GrayImage image;
   std::string error;
   if (!io::load_gray(a.image_path, image, error)) return fail(a.image_path, error);
@@ -141,10 +151,12 @@ int run_detect(DetectArguments& a) {
   }
   if (!a.output_path.empty() && !output.stage(a.output_path, text.data(), text.size(), error))
     return fail(a.output_path, error);
-  // Direct writes first (stdout, a pipe, a device): they can fail half-way.
-  if (a.output_path.empty() && !write_stdout(text)) return fail("<stdout>", stdout_failure());
+  // Direct writes first (a pipe, a device, then stdout): they can fail half-way. stdout
+  // last of them, so that a failed device write leaves no keypoints there to be read as the
+  // run's result.
   if (output.direct() && !output.commit(error)) return fail(a.output_path, error);
   if (overlay.direct() && !overlay.commit(error)) return fail(a.overlay_path, error);
+  if (a.output_path.empty() && !write_stdout(text)) return fail("<stdout>", stdout_failure());
   if (!output.commit(error)) return fail(a.output_path, error);
   if (!overlay.commit(error)) return fail(a.overlay_path, error);
 

@@ -79,6 +79,19 @@ bool write_all(int fd, const std::uint8_t* bytes, std::size_t size) {
 
 std::string write_failed(int err) { return std::string("write failed: ") + std::strerror(err); }
 
+// The name a rename of `path` would replace, with its directory made absolute and free of
+// links ("." and ".." resolved); the name as followed when the directory does not exist.
+std::string resolved_name(const std::string& path) {
+  bool special = false;
+  const std::string name = final_name(path, special);
+  const std::size_t slash = name.rfind('/');
+  const std::string directory = slash == std::string::npos ? "." : slash == 0 ? "/" : name.substr(0, slash);
+  const std::string last = slash == std::string::npos ? name : name.substr(slash + 1);
+  char resolved[PATH_MAX];
+  if (::realpath(directory.c_str(), resolved) == nullptr) return name;
+  return std::string(resolved) + "/" + last;
+}
+
 }  // namespace
 
 StagedFile::~StagedFile() {
@@ -101,6 +114,10 @@ bool StagedFile::stage(const std::string& path, const void* bytes, std::size_t s
   const bool exists = ::stat(name.c_str(), &info) == 0;
   if (exists && S_ISDIR(info.st_mode)) {
     error = "is a directory";
+    return false;
+  }
+  if (exists && S_ISREG(info.st_mode) && ::faccessat(AT_FDCWD, name.c_str(), W_OK, AT_EACCESS) != 0) {
+    error = std::string("cannot replace the file: ") + std::strerror(errno);
     return false;
   }
   if (special || (exists && !S_ISREG(info.st_mode))) {
@@ -188,6 +205,17 @@ bool StagedFile::commit(std::string& error) noexcept {
     return false;
   }
   return true;
+}
+
+bool same_file(const std::string& a, const std::string& b) noexcept {
+  struct stat first, second;
+  if (::stat(a.c_str(), &first) == 0 && ::stat(b.c_str(), &second) == 0)
+    return first.st_dev == second.st_dev && first.st_ino == second.st_ino;
+  try {
+    return resolved_name(a) == resolved_name(b);
+  } catch (...) {  // out of memory for the names: not known to be one file
+    return false;
+  }
 }
 
 bool write_file_atomic(const std::string& path, const void* bytes, std::size_t size,

@@ -31,7 +31,8 @@ class StagedFile {
 
   // Prepares `path` to receive `size` bytes. False, with the reason in `error` and nothing
   // left on the disk, when the destination cannot be written (a directory, no such
-  // directory, no permission, out of space).
+  // directory, no permission, out of space). An existing file this process may not write is
+  // refused, as opening it would be, although its directory would allow the rename.
   bool stage(const std::string& path, const void* bytes, std::size_t size,
              std::string& error) noexcept;
   // Whether commit() writes to the destination itself rather than renaming a finished file.
@@ -45,6 +46,11 @@ class StagedFile {
   std::unique_ptr<std::uint8_t[]> direct_bytes_;  // a direct destination's bytes, until commit
   std::size_t direct_size_ = 0;
 };
+
+// Whether two paths name one file: the same inode where both exist, else the same name once
+// symbolic links are followed and the directory resolved. The program refuses a run whose
+// outputs would replace each other or the image it reads.
+bool same_file(const std::string& a, const std::string& b) noexcept;
 
 // Both steps at once: `path` holds the bytes afterwards or is as it was.
 bool write_file_atomic(const std::string& path, const void* bytes, std::size_t size,

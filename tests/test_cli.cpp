@@ -247,6 +247,38 @@ TEST_F(Cli, FailedOutputLeavesTheOverlayUntouched) {
   EXPECT_EQ(read_file(overlay), "old overlay");
 }
 
+// Outputs that would replace each other or the image: a usage error before anything is
+// read or written (both runs exited 0, with the keypoints or the image lost).
+TEST_F(Cli, OutputsThatNameOneFileAreRefused) {
+  const std::string old_output = write("same.out", "old");
+  expect_usage_error({"detect", kPhoto, "--output", old_output, "--overlay", old_output},
+                     "--output and --overlay name the same file");
+  EXPECT_EQ(read_file(old_output), "old");
+  // not yet there, through another spelling of the directory and through a link
+  const std::string fresh = path("fresh.out"), link = path("link.out");
+  expect_usage_error({"detect", kPhoto, "--output", fresh, "--overlay", dir_ + "/./fresh.out"},
+                     "name the same file");
+  ASSERT_EQ(symlink("fresh.out", link.c_str()), 0);
+  expect_usage_error({"detect", kPhoto, "--output", link, "--overlay", fresh}, "name the same file");
+  EXPECT_FALSE(file_exists(fresh));
+
+  const std::string image = write("in.pgm", read_file(kData + "/graf1.png"));
+  const std::string before = read_file(image);
+  expect_usage_error({"detect", image, "--output", image}, "--output '" + image + "' is the input image");
+  expect_usage_error({"detect", image, "--overlay", image}, "--overlay '" + image + "' is the input image");
+  const std::string hard_link = path("hard.pgm");
+  ASSERT_EQ(::link(image.c_str(), hard_link.c_str()), 0);
+  expect_usage_error({"detect", image, "--output", hard_link}, "is the input image");
+  EXPECT_EQ(read_file(image), before);
+}
+
+// A device write that fails leaves no keypoints on stdout: they were printed in full before
+// the overlay's write to /dev/full failed, and read as the run's result.
+TEST_F(Cli, FailedDeviceWriteLeavesStdoutEmpty) {
+  if (!file_exists("/dev/full")) GTEST_SKIP() << "no /dev/full here";
+  expect_failure(run({"detect", kPhoto, "--overlay", "/dev/full"}), 1, "/dev/full", "write failed");
+}
+
 // /dev/stdout names the program's stdout, here a file the caller opened: the keypoints go
 // there, through the descriptor (they once went to a temporary renamed over /dev/stdout, or
 // nowhere), and a link to it is followed the same way and left a link.
@@ -304,6 +336,10 @@ TEST_F(Cli, UsageErrors) {
   expect_usage_error({"detect", kPhoto, "--threads", "5000"}, "expected an integer 0..4096");
   expect_usage_error({"detect", kPhoto, "--threshold", "99999999999"}, "for --threshold");  // not an int
   expect_usage_error({"kernels", "extra"}, "unexpected argument");
+  expect_usage_error({"--version", "bogus"}, "unexpected argument 'bogus' after --version");
+  expect_usage_error({"--help", "--bogus"}, "unexpected argument '--bogus' after --help");
+  expect_usage_error({"detect", kPhoto, "--repeat", "1000001"}, "expected an integer 1..1000000");
+  expect_usage_error({"detect", kPhoto, "--output", "--"}, "--output needs a value, not the option '--'");
   // an option where a value belongs is a forgotten value (it made a file named --quiet)
   expect_usage_error({"detect", kPhoto, "--output", "--quiet"}, "--output needs a value, not the option '--quiet'");
   expect_usage_error({"detect", kPhoto, "--output", "--help"}, "--output needs a value");

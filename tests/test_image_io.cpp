@@ -7,6 +7,7 @@
 #include <dirent.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -69,20 +70,56 @@ std::string read_file(const std::string& p) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-// A PNG whose IHDR claims the given size, with no image data (stb reads only the header
-// to report the size; it does not check CRCs).
-std::string png_header_only(std::uint32_t width, std::uint32_t height) {
-  std::string s("\x89PNG\r\n\x1a\n", 8);
-  auto be32 = [&s](std::uint32_t v) {
-    for (int shift = 24; shift >= 0; shift -= 8) s += static_cast<char>((v >> shift) & 0xff);
-  };
-  be32(13);
-  s += "IHDR";
-  be32(width);
-  be32(height);
-  s += std::string("\x08\x00\x00\x00\x00", 5);  // 8-bit gray, deflate, no filter, no interlace
-  be32(0);                                       // CRC (ignored by stb)
+std::string be32(std::uint32_t v) {
+  std::string s;
+  for (int shift = 24; shift >= 0; shift -= 8) s += static_cast<char>((v >> shift) & 0xff);
   return s;
+}
+
+std::uint32_t crc32(const std::string& bytes) {
+  std::uint32_t c = 0xffffffffu;
+  for (unsigned char b : bytes) {
+    c ^= b;
+    for (int k = 0; k < 8; ++k) c = c & 1 ? 0xedb88320u ^ (c >> 1) : c >> 1;
+  }
+  return c ^ 0xffffffffu;
+}
+
+// A PNG chunk with its length and CRC.
+std::string png_chunk(const std::string& type, const std::string& data) {
+  return be32(static_cast<std::uint32_t>(data.size())) + type + data + be32(crc32(type + data));
+}
+
+const std::string kPngSignature("\x89PNG\r\n\x1a\n", 8);
+
+std::string ihdr(std::uint32_t width, std::uint32_t height, char depth, char colour) {
+  return png_chunk("IHDR", be32(width) + be32(height) + depth + colour + std::string(3, '\0'));
+}
+
+// A PNG whose IHDR claims the given size (8-bit gray), with no image data.
+std::string png_header_only(std::uint32_t width, std::uint32_t height) {
+  return kPngSignature + ihdr(width, height, 8, 0);
+}
+
+// A whole PNG: `chunks` between IHDR and IDAT, and `filtered` (each row's filter byte and
+// samples) in one stored deflate block.
+std::string png_file(std::uint32_t width, std::uint32_t height, char depth, char colour,
+                     const std::string& chunks, const std::string& filtered) {
+  const std::uint16_t n = static_cast<std::uint16_t>(filtered.size());
+  std::uint32_t a = 1, b = 0;
+  for (unsigned char c : filtered) a = (a + c) % 65521, b = (b + a) % 65521;
+  const std::string zlib = std::string("\x78\x01\x01", 3) + static_cast<char>(n & 0xff) +
+                           static_cast<char>(n >> 8) + static_cast<char>(~n & 0xff) +
+                           static_cast<char>((~n >> 8) & 0xff) + filtered + be32(b << 16 | a);
+  return kPngSignature + ihdr(width, height, depth, colour) + chunks + png_chunk("IDAT", zlib) +
+         png_chunk("IEND", "");
+}
+
+// Fills a stretch of the stack below the caller with a pattern, so that a decoder reading
+// an uninitialised local finds it there rather than a lucky zero.
+__attribute__((noinline)) void dirty_stack() {
+  volatile unsigned char junk[1 << 16];
+  for (std::size_t i = 0; i < sizeof junk; ++i) junk[i] = 0xab;
 }
 
 TEST_F(ImageIo, PgmWithCommentsEverywhere) {
@@ -236,8 +273,7 @@ TEST_F(ImageIo, HugePngHeaderIsRejectedBeforeDecoding) {
   expect_error(write("huge.png", png_header_only(100000, 100000)), "too large");
   // Within the 2^30 pixels, but not within stb's int-sized buffers: 16 x 16,776,998 pixels of
   // 16-bit RGBA are 2 GiB of samples (stb's length wrapped, and it blamed the file's "SOI").
-  std::string rgba16 = png_header_only(16, 16776998);
-  rgba16[24] = '\x10', rgba16[25] = '\x06';
+  const std::string rgba16 = kPngSignature + ihdr(16, 16776998, 16, 6);
   expect_error(write("rgba16.png", rgba16), "too large for the decoder");
   // The same pixels in 8-bit gray are 256 MiB: stb's to decode (here it finds no data).
   GrayImage image;
@@ -250,15 +286,52 @@ TEST_F(ImageIo, HugePngHeaderIsRejectedBeforeDecoding) {
 // 1024 x 281,250 pixels of 16-bit RGB are 1.7 GB of samples, 2.3 GB with the alpha (this was
 // "out of memory" from stb). A zero-sized PNG gets the PGM's wording, not stb's.
 TEST_F(ImageIo, PngTransparencyCountsAsAChannel) {
-  std::string rgb16 = png_header_only(1024, 281250);
-  rgb16[24] = '\x10', rgb16[25] = '\x02';
+  const std::string rgb16 = kPngSignature + ihdr(1024, 281250, 16, 2);
   GrayImage image;
   std::string error;
   EXPECT_FALSE(fastcorner::io::load_gray(write("rgb16.png", rgb16), image, error));
   EXPECT_EQ(error.find("too large"), std::string::npos) << error;
-  const std::string trns("\x00\x00\x00\x06tRNS\x00\x01\x00\x02\x00\x03\x00\x00\x00\x00", 18);
+  const std::string trns = png_chunk("tRNS", std::string("\x00\x01\x00\x02\x00\x03", 6));
   expect_error(write("rgb16_trns.png", rgb16 + trns), "4 channels at 16 bits: more than 2 GiB");
   expect_error(write("zero.png", png_header_only(0, 10)), "invalid PNG dimensions 0x10 (zero width or height)");
+}
+
+// stb_image checks no CRC: a flipped byte in IDAT decoded as an image of damaged pixels.
+TEST_F(ImageIo, PngChunkWithAWrongCrcIsRefused) {
+  const std::string png = read_file(std::string(FASTCORNER_DATA_DIR) + "/camera.png");
+  const std::size_t idat = png.find("IDAT");
+  ASSERT_NE(idat, std::string::npos);
+  std::string damaged = png;
+  damaged[idat + 100] ^= 0x10;
+  expect_error(write("idat.png", damaged), "corrupt PNG (the CRC of its IDAT chunk at byte");
+  std::string header = png;
+  header[29] ^= 0x01;  // IHDR's CRC
+  expect_error(write("ihdr.png", header), "the CRC of its IHDR chunk at byte 8 does not match");
+  GrayImage image;
+  std::string error;
+  EXPECT_TRUE(fastcorner::io::decode_gray(reinterpret_cast<const std::uint8_t*>(png.data()), png.size(), image,
+                                          error))
+      << error;
+}
+
+// A palette shorter than the indices the pixels use: stb_image 2.27 left the missing entries
+// uninitialised, so those pixels were stack garbage (a review session's report). They are
+// black, as libpng reads them. PLTE holds one entry, (200, 100, 50): gray 124.
+TEST_F(ImageIo, PaletteIndexBeyondThePaletteIsBlack) {
+  const std::string plte = png_chunk("PLTE", "\xc8\x64\x32");
+  const std::string png = png_file(4, 1, 8, 3, plte, std::string("\x00\x00\x01\xff\x00", 5));
+  const std::string file = write("short_palette.png", png);
+  for (int run = 0; run < 2; ++run) {
+    dirty_stack();
+    GrayImage image;
+    std::string error;
+    ASSERT_TRUE(fastcorner::io::load_gray(file, image, error)) << error;
+    ASSERT_EQ(image.width, 4);
+    EXPECT_EQ(image.data()[0], 124);
+    EXPECT_EQ(image.data()[1], 0);
+    EXPECT_EQ(image.data()[2], 0);
+    EXPECT_EQ(image.data()[3], 124);
+  }
 }
 
 TEST(GrayFromRgb, Bt601IntegerFormula) {
@@ -387,6 +460,35 @@ TEST_F(ImageIo, AtomicWriteReplacesAndFailsCleanly) {
   EXPECT_EQ(list_directory(dir_), std::vector<std::string>{"out.txt"});
 }
 
+// A file this process may not write is refused, although its directory would let the
+// rename replace it (a run as another user replaced a read-only file and took it over).
+// As root, the check runs in a child that has become nobody (uid 65534).
+TEST_F(ImageIo, AtomicWriteRefusesAFileItMayNotWrite) {
+  const std::string target = write("kept.csv", "old");
+  if (geteuid() == 0) {
+    ASSERT_EQ(chmod(dir_.c_str(), 0777), 0);  // the child may create its temporary there
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      if (setgid(65534) != 0 || setuid(65534) != 0) _exit(3);
+      std::string error;
+      const bool written = fastcorner::io::write_file_atomic(target, "new", 3, error);
+      _exit(written ? 1 : error.find("Permission denied") != std::string::npos ? 0 : 2);
+    }
+    int status = 0;
+    ASSERT_EQ(waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0) << "1: replaced, 2: another reason, 3: could not become nobody";
+  } else {
+    ASSERT_EQ(chmod(target.c_str(), 0444), 0);
+    std::string error;
+    EXPECT_FALSE(fastcorner::io::write_file_atomic(target, "new", 3, error));
+    EXPECT_NE(error.find("Permission denied"), std::string::npos) << error;
+  }
+  EXPECT_EQ(read_file(target), "old");
+  EXPECT_EQ(list_directory(dir_), std::vector<std::string>{"kept.csv"});
+}
+
 TEST(GrayImageAllocate, RejectsInvalidAndHugeSizes) {
   GrayImage image;
   std::string error;
@@ -506,6 +608,31 @@ TEST_F(ImageIo, BmpDecodesAndATruncatedOneIsRefused) {
   // shorter than the 30 bytes below which the check once let stb decide.
   const std::string os2("BM\0\0\0\0\x36\0\0\0\x28\x01\0\0\x0c\0\0\0\x09\xff\0\x1c\x01\0\x08\0\0\0", 28);
   expect_error(write("os2.bmp", os2), "truncated BMP");
+  // Top-down rows (a negative height): stb's size query gave the height as stored, and the
+  // file was refused as 2 x 2^64 - 2 pixels.
+  std::string top_down = bmp;
+  top_down.replace(22, 4, le32(static_cast<std::uint32_t>(-2)));
+  ASSERT_TRUE(fastcorner::io::load_gray(write("top_down.bmp", top_down), image, error)) << error;
+  ASSERT_EQ(image.height, 2);
+  EXPECT_EQ(image.data()[0], 29);   // blue: the file's first row is the top one now
+  EXPECT_EQ(image.data()[1], 255);  // white
+  EXPECT_EQ(image.data()[2], 76);   // red
+  EXPECT_EQ(image.data()[3], 150);  // green
+  // 8 bits per pixel and a colour table of one entry (BGR 50, 100, 200: gray 124), indices
+  // 0, 1, 255, 0: the entries past it were uninitialised in stb and are black.
+  const std::string indexed = "BM" + le32(58 + 4) + le32(0) + le32(58) + le32(40) + le32(4) + le32(1) +
+                              std::string("\x01\x00\x08\x00", 4) + le32(0) + le32(4) + le32(2835) +
+                              le32(2835) + le32(1) + le32(0) + std::string("\x32\x64\xc8\x00", 4) +
+                              std::string("\x00\x01\xff\x00", 4);
+  ASSERT_EQ(indexed.size(), 62u);
+  const std::string indexed_file = write("indexed.bmp", indexed);
+  dirty_stack();
+  ASSERT_TRUE(fastcorner::io::load_gray(indexed_file, image, error)) << error;
+  ASSERT_EQ(image.width, 4);
+  EXPECT_EQ(image.data()[0], 124);
+  EXPECT_EQ(image.data()[1], 0);
+  EXPECT_EQ(image.data()[2], 0);
+  EXPECT_EQ(image.data()[3], 124);
   // RLE (1) stb refuses itself, with its own reason.
   std::string rle = bmp;
   rle.replace(30, 4, le32(1));

@@ -5,6 +5,7 @@
 // can make every allocation above a size, or after a count, fail while it calls the detector.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdint>
 #include <cstdlib>
@@ -98,6 +99,34 @@ TEST_P(OutOfMemory, WorkspaceRefusedLeavesTheOutputAsItWas) {
   for (const Keypoint& k : buffer) ASSERT_EQ(k.x, -1);
 }
 
+// A frame too large for the memory after a warmed-up one: out_of_memory, and the detector
+// keeps the buffers it had, so the earlier frame runs again with every allocation refused.
+// (Each buffer was let go before its larger successor was asked for: after one such frame
+// the next ordinary one allocated again, or failed where memory was short; a review
+// session's report, twenty-eighth session.)
+TEST_P(OutOfMemory, FrameTooLargeKeepsTheWarmedUpBuffers) {
+  const auto small = frame(640, 480, true), large = frame(8192, 64, true);
+  const fastcorner::ImageView small_view{small.data(), 640, 480, 640}, large_view{large.data(), 8192, 64, 8192};
+  fastcorner::Options options;
+  options.threads = GetParam();
+  fastcorner::Detector detector;
+  std::vector<Keypoint> want, out;
+  ASSERT_TRUE(detector.detect(small_view, options, want).ok());
+  ASSERT_GT(want.size(), 10u);
+  out.reserve(want.size());
+  fastcorner::Result refused;
+  {
+    MemoryLimit limit(kLimit);
+    refused = detector.detect(large_view, options, out);
+  }
+  ASSERT_EQ(refused.status, Status::out_of_memory);
+  g_allowed.store(0);
+  const Status again = detector.detect(small_view, options, out).status;
+  g_allowed.store(-1);
+  EXPECT_EQ(again, Status::ok);
+  EXPECT_TRUE(same(out, want));
+}
+
 // The working buffers exist (a flat frame of the same size ran first), but the list of
 // keypoints cannot grow: out_of_memory, the caller's vector as it was; and once memory is
 // there again the same detector gives what a fresh one gives.
@@ -169,24 +198,28 @@ TEST(OutOfMemoryCApi, DetectorWithoutItsStateIsNull) {
 // kept in fixed arrays while allocations are refused, since a failing assertion allocates.
 TEST(NoAllocation, WarmedUpFramesOfOtherSizesAllocateNothing) {
   const std::vector<std::uint8_t> big = frame(640, 480, true), small = frame(64, 48, true);
-  const fastcorner::ImageView views[2] = {{big.data(), 640, 480, 640}, {small.data(), 64, 48, 64}};
+  // Narrower and taller than the first: the buffers are rows of the widest frame's width.
+  const std::vector<std::uint8_t> tall = frame(320, 900, true);
+  constexpr int kViews = 3;
+  const fastcorner::ImageView views[kViews] = {
+      {big.data(), 640, 480, 640}, {small.data(), 64, 48, 64}, {tall.data(), 320, 900, 320}};
   for (const fastcorner::Score score : {fastcorner::Score::threshold, fastcorner::Score::sad}) {
     fastcorner::Options options;
     options.score = score;
     fastcorner::Detector detector;
-    std::vector<Keypoint> want[2], buffer(1 << 17), out;
-    for (int v = 0; v < 2; ++v) {  // the warm-up, and the expectations
+    std::vector<Keypoint> want[kViews], buffer(1 << 17), out;
+    for (int v = 0; v < kViews; ++v) {  // the warm-up, and the expectations
       ASSERT_TRUE(detector.detect(views[v], options, want[v]).ok());
       ASSERT_TRUE(detector.detect(views[v], options, buffer.data(), buffer.size()).ok());
       ASSERT_GT(want[v].size(), 10u);
     }
-    out.reserve(want[0].size());  // the caller's vector: its growth is the caller's
+    out.reserve(std::max({want[0].size(), want[1].size(), want[2].size()}));  // the caller's growth
     constexpr int kRounds = 3;
-    Status vector_status[kRounds][2], buffer_status[kRounds][2];
-    bool vector_same[kRounds][2], buffer_same[kRounds][2];
+    Status vector_status[kRounds][kViews], buffer_status[kRounds][kViews];
+    bool vector_same[kRounds][kViews], buffer_same[kRounds][kViews];
     g_allowed.store(0);
     for (int round = 0; round < kRounds; ++round)
-      for (int v = 1; v >= 0; --v) {  // small first: the larger frame came before it
+      for (int v = kViews - 1; v >= 0; --v) {  // the later frames first: the warm-up's order
         vector_status[round][v] = detector.detect(views[v], options, out).status;
         vector_same[round][v] = same(out, want[v]);
         const fastcorner::Result r = detector.detect(views[v], options, buffer.data(), buffer.size());
@@ -196,7 +229,7 @@ TEST(NoAllocation, WarmedUpFramesOfOtherSizesAllocateNothing) {
       }
     g_allowed.store(-1);
     for (int round = 0; round < kRounds; ++round)
-      for (int v = 0; v < 2; ++v) {
+      for (int v = 0; v < kViews; ++v) {
         SCOPED_TRACE(std::string(score == fastcorner::Score::sad ? "sad" : "threshold") + " frame " +
                      std::to_string(v) + " round " + std::to_string(round));
         EXPECT_EQ(vector_status[round][v], Status::ok);

@@ -108,6 +108,9 @@ TEST_P(ValidationTest, SizesWhoseProductOverflows) {
   expect_error({noise.pixels, 32, 3, max / 2}, opts(), Status::size_overflow);
   // 7 rows of max / 4 bytes overflow; written so that stride >= width on 32-bit targets too.
   expect_error({noise.pixels, 32, 8, max / 4}, opts(), Status::size_overflow);
+  // stride * height overflows though the last byte, at stride + 0, would be addressable: the
+  // view's size is the product (SPEC section 1; a review session's case).
+  expect_error({noise.pixels, 1, 2, max - 1}, opts(), Status::size_overflow);
   if (sizeof(std::ptrdiff_t) > 4) {  // on 32-bit these strides would be below the width
     expect_error({noise.pixels, INT_MAX, INT_MAX, max / 4}, opts(), Status::size_overflow);
     expect_error({noise.pixels, 32, INT_MAX, max / (INT_MAX / 2)}, opts(), Status::size_overflow);

@@ -2,7 +2,8 @@
  *
  * Plain structs, enums and status codes; no function ever aborts or prints. A detector
  * keeps its working buffers between calls, so a frame loop allocates nothing once it has
- * seen its largest frame (in pixels; with threads, in keypoints too). One detector per
+ * seen its widest frame (with threads, its tallest and its most keypoints too: the buffers
+ * are rows of the width, and the bands and their lists follow the height). One detector per
  * thread. The contract is docs/SPEC.md. */
 #ifndef FASTCORNER_FASTCORNER_H
 #define FASTCORNER_FASTCORNER_H

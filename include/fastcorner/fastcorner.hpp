@@ -82,8 +82,9 @@ int pattern_radius(Pattern pattern) noexcept;
 const char* pattern_name(Pattern pattern) noexcept;  // "9_16", ... or "" if invalid
 
 // A reusable detector. It keeps its working buffers, so detecting frame after frame
-// allocates nothing once it has seen the largest frame (in pixels; with threads or into a
-// std::vector, in keypoints too). Not thread-safe: use one per thread.
+// allocates nothing once it has seen the widest frame (the buffers are rows of the width;
+// with threads the tallest too, and with threads or into a std::vector the most
+// keypoints). Not thread-safe: use one per thread.
 class Detector {
  public:
   Detector() noexcept;

@@ -104,23 +104,24 @@ const KernelEntry* validate_call(const ImageView& image, const Options& options,
   return resolve_kernel(options.kernel, cpu_features(), check);
 }
 
+// Each buffer is replaced only once its larger successor exists: a frame too large for the
+// memory leaves the detector with the buffers it had, so the next ordinary frame still needs
+// no allocation.
+template <class T>
+static bool grow(std::unique_ptr<T[]>& buffer, std::size_t& capacity, std::size_t cells) noexcept {
+  if (cells <= capacity) return true;
+  std::unique_ptr<T[]> larger(new (std::nothrow) T[cells]);
+  if (!larger) return false;
+  buffer = std::move(larger);
+  capacity = cells;
+  return true;
+}
+
 bool Workspace::reserve(std::size_t strength_cells, std::size_t sad_cells,
                         std::size_t mark_words) noexcept {
-  if (strength_cells > strength_capacity) {
-    strength.reset(new (std::nothrow) std::uint8_t[strength_cells]);
-    strength_capacity = strength ? strength_cells : 0;
-    if (!strength) return false;
-  }
-  if (sad_cells > sad_capacity) {
-    sad.reset(new (std::nothrow) std::uint16_t[sad_cells]);
-    sad_capacity = sad ? sad_cells : 0;
-    if (!sad) return false;
-  }
-  if (mark_words > marks_capacity) {
-    marks.reset(new (std::nothrow) std::uint64_t[mark_words]);
-    marks_capacity = marks ? mark_words : 0;
-    if (!marks) return false;
-  }
+  if (!grow(strength, strength_capacity, strength_cells) || !grow(sad, sad_capacity, sad_cells) ||
+      !grow(marks, marks_capacity, mark_words))
+    return false;
   if (mark_words > 0 && !survivors) {
     survivors.reset(new (std::nothrow) Keypoint[StepBatch::kMostSurvivors]);
     if (!survivors) return false;

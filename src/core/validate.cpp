@@ -17,9 +17,10 @@ Check validate_image(const ImageView& image) noexcept {
   if (image.data == nullptr && image.width > 0 && image.height > 0)
     return {Status::null_data, "image data is null but the image is not empty"};
   if (image.height > 0) {
-    // The last byte read is at (height - 1) * stride + width - 1: it must be addressable.
+    // The view's size, stride * height (SPEC section 1), must fit; so then does the last byte
+    // read, at (height - 1) * stride + width - 1.
     const std::ptrdiff_t max = std::numeric_limits<std::ptrdiff_t>::max();
-    if (image.stride > 0 && static_cast<std::ptrdiff_t>(image.height - 1) > (max - image.width) / image.stride)
+    if (image.stride > 0 && static_cast<std::ptrdiff_t>(image.height) > max / image.stride)
       return {Status::size_overflow, "image stride * height overflows the address space"};
   }
   // The detector's rows are padded to 64 pixels and its x loops, in int, step past the width

@@ -11,6 +11,8 @@ build=${1:-build-fuzz}
 san="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 # (UBSan leaves stb_image.h alone, ASan does not: tests/fuzz/ubsan-ignore.txt)
 san="$san -fsanitize-ignorelist=$PWD/tests/fuzz/ubsan-ignore.txt"
+# The reader skips PNG's CRC check in this build, so mutations reach stb_image (cli/image_io.cpp)
+san="$san -DFUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
   -DCMAKE_C_FLAGS="$san -fsanitize=fuzzer-no-link" -DCMAKE_CXX_FLAGS="$san -fsanitize=fuzzer-no-link" \
