@@ -161,6 +161,11 @@ int run_detect(DetectArguments& a) {
   if (!overlay.commit(error)) return fail(a.overlay_path, error);
 
   if (!a.quiet) {
+    // The library never prints; the program says when the variable was not honoured.
+    const DispatchInfo dispatch = dispatch_info();
+    if (dispatch.fallback_reason[0] != '\0' && a.kernel == "auto")
+      std::fprintf(stderr, "fastcorner: FASTCORNER_KERNEL=%s not honoured: %s\n",
+                   printable(dispatch.requested).c_str(), dispatch.fallback_reason);
     const double ms = median(milliseconds);
     if (a.repeat > 1)
       std::fprintf(stderr, "fastcorner: %zu corners in %.3f ms (median of %d runs, kernel %s, %dx%d)\n",

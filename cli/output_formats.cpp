@@ -108,6 +108,17 @@ std::string render_json(const DetectArguments& a, int width, int height, const c
   append_int(out, a.options.threads);
   out += "},\n  \"kernel\": ";
   append_json_string(out, kernel ? kernel : "");
+  // What `auto` means in this process, and whether FASTCORNER_KERNEL was honoured.
+  const DispatchInfo dispatch = dispatch_info();
+  out += ",\n  \"dispatch\": {\"auto\": ";
+  append_json_string(out, dispatch.active_kernel);
+  out += ", \"basis\": ";
+  append_json_string(out, dispatch.basis);
+  out += ", \"FASTCORNER_KERNEL\": ";
+  append_json_string(out, dispatch.requested);
+  out += ", \"fallback_reason\": ";
+  append_json_string(out, dispatch.fallback_reason);
+  out += "}";
   out += ",\n  \"count\": ";
   append_int(out, static_cast<long long>(keypoints.size()));
   out += ",\n  \"keypoints\": [";

@@ -70,6 +70,7 @@ CpuFeatures decode_cpuid(const CpuidFacts& facts) noexcept {
   if (facts.max_leaf < 1) return f;
   const unsigned ecx1 = facts.leaf1_ecx, edx1 = facts.leaf1_edx;
   f.sse2 = (edx1 >> 26) & 1;
+  f.sse3 = ecx1 & 1;
   f.ssse3 = (ecx1 >> 9) & 1;
   f.sse41 = (ecx1 >> 19) & 1;
   f.sse42 = (ecx1 >> 20) & 1;

@@ -7,6 +7,7 @@ namespace detail {
 
 struct CpuFeatures {
   bool sse2 = false;
+  bool sse3 = false;
   bool ssse3 = false;
   bool sse41 = false;
   bool sse42 = false;

@@ -17,13 +17,16 @@ namespace fastcorner {
 namespace detail {
 namespace {
 
-// What each kernel needs of the CPU: the flags its files are built with.
+// What each kernel needs of the CPU: the flags its files are built with, and what GCC lets
+// those flags imply: -msse4.2 enables SSE3, SSSE3, SSE4.1 and POPCNT too, and -mavx2 and
+// -mavx512* all of -msse4.2 (`gcc -mavx2 -dM -E`), so code built with them may use any of it.
 bool always(const CpuFeatures&) { return true; }
 bool has_sse2(const CpuFeatures& f) { return f.sse2; }
-bool has_avx2(const CpuFeatures& f) { return f.avx2; }
-bool has_avx512bw(const CpuFeatures& f) { return f.avx512bw; }
+bool has_sse42(const CpuFeatures& f) { return f.sse3 && f.ssse3 && f.sse41 && f.sse42 && f.popcnt; }
+bool has_avx2(const CpuFeatures& f) { return f.avx2 && has_sse42(f); }
+bool has_avx512bw(const CpuFeatures& f) { return f.avx512bw && has_sse42(f); }
 bool has_avx512vbmi2(const CpuFeatures& f) {  // VBMI for vpermb, VBMI2 for byte compress and expand
-  return f.avx512vbmi && f.avx512vbmi2 && f.popcnt;
+  return has_avx512bw(f) && f.avx512vbmi && f.avx512vbmi2;
 }
 bool has_neon(const CpuFeatures& f) { return f.neon; }
 
@@ -94,7 +97,7 @@ constexpr ClassifyBandFn kXsimdNeon = nullptr;
 #endif
 // xsimd's avx512bw architecture is built with -mavx512f/cd/dq/bw.
 bool has_xsimd_avx512(const CpuFeatures& f) {
-  return f.avx512bw && f.avx512cd && f.avx512dq;
+  return has_avx512bw(f) && f.avx512cd && f.avx512dq;
 }
 
 #ifdef FASTCORNER_WITH_HWY_AVX3
@@ -118,23 +121,22 @@ constexpr ClassifyBandFn kHwyNeon = &hwy_neon::classify_band;
 constexpr ClassifyBandFn kHwyNeon = nullptr;
 #endif
 // Highway's AVX3 target is built with -mavx512f/vl/dq/bw, SSE4 with -msse4.2.
-bool has_hwy_avx3(const CpuFeatures& f) { return f.avx512bw && f.avx512dq && f.avx512vl; }
-bool has_sse42(const CpuFeatures& f) { return f.sse41 && f.sse42; }
+bool has_hwy_avx3(const CpuFeatures& f) { return has_avx512bw(f) && f.avx512dq && f.avx512vl; }
 
-// "hwy": the best Highway target this CPU runs, chosen once, as Highway's own dynamic
-// dispatch would, but through fastcorner's CPU detection (no libhwy needed).
-// (Through a function, so that g++ does not warn that a compiled-in address is never null.)
-constexpr bool compiled(ClassifyBandFn f) { return f != nullptr; }
-ClassifyBandFn best_hwy_target(const CpuFeatures& f) {
-  if (compiled(kHwyAvx3) && has_hwy_avx3(f)) return kHwyAvx3;
-  if (compiled(kHwyAvx2) && has_avx2(f)) return kHwyAvx2;
-  if (compiled(kHwySse4) && has_sse42(f)) return kHwySse4;
-  if (compiled(kHwyNeon) && has_neon(f)) return kHwyNeon;
+// "hwy": the best Highway target this CPU runs, as Highway's own dynamic dispatch would
+// choose it, but through fastcorner's CPU detection (no libhwy needed). A call or
+// FASTCORNER_KERNEL naming "hwy" runs that target's entry (concrete_kernel), so the result
+// names it and the frame has its NMS; the entry's own function is the same choice.
+const KernelEntry* best_hwy_entry(const CpuFeatures& f) {
+  for (const char* target : {"hwy-avx3", "hwy-avx2", "hwy-sse4", "hwy-neon"}) {  // best first
+    const KernelEntry* k = find_kernel(target);
+    if (k != nullptr && usable_on(*k, f)) return k;
+  }
   return nullptr;
 }
-bool has_hwy_target(const CpuFeatures& f) { return best_hwy_target(f) != nullptr; }
+bool has_hwy_target(const CpuFeatures& f) { return best_hwy_entry(f) != nullptr; }
 [[maybe_unused]] void hwy_best_target(const BandJob& job) {
-  static const ClassifyBandFn target = best_hwy_target(cpu_features());  // once, thread-safe
+  static const ClassifyBandFn target = best_hwy_entry(cpu_features())->classify;  // once, thread-safe
   target(job);
 }
 // By the preprocessor: a function's address is not a constant expression under -fsanitize.
@@ -224,6 +226,12 @@ const KernelEntry* best_usable(const CpuFeatures& f, const char*& basis) {
 
 }  // namespace
 
+const KernelEntry* concrete_kernel(const KernelEntry* k, const CpuFeatures& features) noexcept {
+  if (k == nullptr || std::strcmp(k->name, "hwy") != 0) return k;
+  const KernelEntry* target = best_hwy_entry(features);
+  return target != nullptr ? target : k;
+}
+
 AutoChoice choose_kernel(const CpuFeatures& features, const char* env) noexcept {
   AutoChoice c{nullptr, "", "", ""};
   c.kernel = best_usable(features, c.basis);
@@ -242,7 +250,7 @@ AutoChoice choose_kernel(const CpuFeatures& features, const char* env) noexcept 
     c.fallback_reason = "FASTCORNER_KERNEL names a kernel this CPU cannot run; "
                         "using the best supported one";
   else {
-    c.kernel = k;
+    c.kernel = concrete_kernel(k, features);
     c.basis = kByEnvironment;
   }
   return c;
@@ -270,9 +278,23 @@ StrictNms strict_nms() noexcept {
 #endif
 }
 
+// FASTCORNER_KERNEL, copied when the choice is made: the environment's storage may change
+// or go later (setenv, putenv of a caller's buffer), and the choice reports what it was made
+// from. A value longer than the copy is cut and ends in "...", so it names no kernel.
+const char* copy_of_kernel_variable() {
+  static char copy[64];
+  const char* value = std::getenv("FASTCORNER_KERNEL");
+  if (value == nullptr) return nullptr;
+  std::size_t n = 0;
+  while (n + 1 < sizeof copy && value[n] != '\0') copy[n] = value[n], ++n;
+  copy[n] = '\0';
+  if (value[n] != '\0') std::memcpy(copy + n - 3, "...", 3);
+  return copy;
+}
+
 const AutoChoice& auto_choice() noexcept {
   static const AutoChoice choice =  // C++11 magic static: once, thread-safe
-      choose_kernel(cpu_features(), std::getenv("FASTCORNER_KERNEL"));
+      choose_kernel(cpu_features(), copy_of_kernel_variable());
   return choice;
 }
 

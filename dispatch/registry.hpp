@@ -37,6 +37,11 @@ inline bool usable_on(const KernelEntry& k, const CpuFeatures& f) {
 }
 inline bool usable(const KernelEntry& k) { return usable_on(k, cpu_features()); }
 
+// The entry a call naming k runs: k itself, except "hwy", which stands for the best Highway
+// target a CPU with `features` runs (so the result names the code that ran, and the frame
+// takes that target's NMS).
+const KernelEntry* concrete_kernel(const KernelEntry* k, const CpuFeatures& features) noexcept;
+
 // The kernel "auto" means, chosen once (thread-safe): the first usable auto-eligible
 // entry (on AMD CPUs avx512 first), or the one FASTCORNER_KERNEL names if it is usable.
 struct AutoChoice {

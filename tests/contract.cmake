@@ -23,6 +23,10 @@ target_compile_options(test_c_api_short_enums PRIVATE -Wall -Wextra -pedantic -f
 target_link_libraries(test_c_api_short_enums PRIVATE fastcorner)
 add_test(NAME c_api_short_enums COMMAND test_c_api_short_enums)
 set_tests_properties(c_api_short_enums PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+# The C view of a FASTCORNER_KERNEL that is not honoured (fc_get_dispatch_info).
+add_test(NAME c_api.unknown_kernel COMMAND test_c_api)
+set_tests_properties(c_api.unknown_kernel PROPERTIES
+  ENVIRONMENT "FASTCORNER_KERNEL=no-such-kernel;ASAN_OPTIONS=detect_leaks=0")
 
 # ---- FASTCORNER_KERNEL, one process per value ---------------------------------------------
 # Every name in the registry (read from dispatch/registry.cpp, so new kernels are covered
@@ -46,6 +50,11 @@ if(TARGET test_forcing)
   add_test(NAME forcing.empty COMMAND test_forcing --gtest_filter=ForcedByEnvironment.*)
   set_tests_properties(forcing.empty PROPERTIES
     ENVIRONMENT "FASTCORNER_KERNEL=;ASAN_OPTIONS=detect_leaks=0")
+  # A value longer than the dispatcher's copy of it (63 bytes): reported cut, names no kernel.
+  string(REPEAT "avx2" 25 long_value)
+  add_test(NAME forcing.long_value COMMAND test_forcing --gtest_filter=ForcedByEnvironment.*)
+  set_tests_properties(forcing.long_value PROPERTIES
+    ENVIRONMENT "FASTCORNER_KERNEL=${long_value};ASAN_OPTIONS=detect_leaks=0")
 endif()
 
 # ---- OpenCV golden files -----------------------------------------------------------------

@@ -6,6 +6,7 @@
 #include <limits.h>
 #include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "fastcorner/fastcorner.h"
@@ -207,6 +208,31 @@ static void test_errors(fc_detector* det) {
   }
 }
 
+/* The dispatcher's choice as C sees it: the active kernel of the list, the variable as set,
+ * and a reason exactly when a set value was not honoured (contract.cmake runs this binary
+ * with FASTCORNER_KERNEL=no-such-kernel too). Until the twenty-eighth session C had no way
+ * to learn why its FASTCORNER_KERNEL was not honoured. */
+static void test_dispatch_info(void) {
+  const fc_dispatch_info d = fc_get_dispatch_info();
+  const char* env = getenv("FASTCORNER_KERNEL");
+  fc_kernel_info k;
+  size_t i, active = 0;
+  CHECK(d.active_kernel != NULL && d.requested != NULL && d.fallback_reason != NULL && d.basis != NULL);
+  CHECK(d.basis[0] != '\0');
+  CHECK(strcmp(d.requested, env != NULL ? env : "") == 0);
+  for (i = 0; i < fc_kernel_count(); ++i)
+    if (fc_get_kernel_info(i, &k) == FC_OK && k.active) {
+      ++active;
+      CHECK(strcmp(k.name, d.active_kernel) == 0);
+    }
+  CHECK(active == 1);
+  if (env == NULL || env[0] == '\0') CHECK(d.fallback_reason[0] == '\0');
+  if (env != NULL && strcmp(env, "no-such-kernel") == 0) {
+    CHECK(strstr(d.fallback_reason, "names no kernel") != NULL);
+    CHECK(strstr(d.basis, "FASTCORNER_KERNEL") == NULL);
+  }
+}
+
 static void test_kernels(fc_detector* det) {
   fc_image img = image();
   fc_options o = fc_default_options();
@@ -232,7 +258,8 @@ static void test_kernels(fc_detector* det) {
     /* Forced per call: it runs, says so, and gives the same four corners. */
     o.kernel = k.name;
     CHECK(fc_detect(det, &img, &o, out, CAP, &r) == FC_OK);
-    CHECK(strcmp(r.kernel, k.name) == 0);
+    /* "hwy" runs, and names, the Highway target it stands for */
+    CHECK(strcmp(r.kernel, k.name) == 0 || (strcmp(k.name, "hwy") == 0 && strncmp(r.kernel, "hwy-", 4) == 0));
     CHECK(r.found == 4 && out[3].x == 17 && out[3].y == 10 && out[3].score == 199);
   }
   CHECK(active == 1);
@@ -286,6 +313,7 @@ int main(void) {
   test_truncation(det);
   test_errors(det);
   test_kernels(det);
+  test_dispatch_info();
   test_threads(det);
   /* A second detector lives alongside the first. */
   other = fc_detector_create();

@@ -425,6 +425,23 @@ TEST_F(Cli, JsonNamesTheKernelAndTheImage) {
   for (std::size_t at = j.find("{\"x\": "); at != std::string::npos; at = j.find("{\"x\": ", at + 1)) ++objects;
   EXPECT_EQ(objects, rows);
   EXPECT_NE(j.find("\"count\": " + std::to_string(rows) + ","), std::string::npos);
+  const fastcorner::DispatchInfo d = fastcorner::dispatch_info();  // this process has no variable set
+  EXPECT_NE(j.find(std::string("\"dispatch\": {\"auto\": \"") + d.active_kernel + "\", \"basis\": "),
+            std::string::npos) << j;
+}
+
+// A FASTCORNER_KERNEL that is not honoured is said in the JSON and on stderr (the output
+// named only the kernel that ran: a review session).
+TEST_F(Cli, JsonAndSummaryShowAnUnhonouredKernelVariable) {
+  ASSERT_EQ(setenv("FASTCORNER_KERNEL", "no-such-kernel", 1), 0);
+  const Outcome json = run({"detect", kPhoto, "--format", "json"});
+  unsetenv("FASTCORNER_KERNEL");
+  ASSERT_EQ(json.status, 0) << json.err;
+  EXPECT_NE(json.out.find("\"FASTCORNER_KERNEL\": \"no-such-kernel\", \"fallback_reason\": \"FASTCORNER_KERNEL "
+                          "names no kernel; using the best supported one\"}"),
+            std::string::npos) << json.out;
+  EXPECT_NE(json.err.find("fastcorner: FASTCORNER_KERNEL=no-such-kernel not honoured: FASTCORNER_KERNEL names no kernel"),
+            std::string::npos) << json.err;
 }
 
 // A file name is any bytes, JSON text is Unicode: UTF-8 in the name passes through, a byte

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <initializer_list>
 #include <string>
+#include <utility>
 
 #include "dispatch/cpu_features.hpp"
 #include "dispatch/registry.hpp"
@@ -24,12 +25,13 @@ using fastcorner::detail::CpuFeatures;
 using fastcorner::detail::CpuidFacts;
 using fastcorner::detail::KernelEntry;
 using fastcorner::detail::choose_kernel;
+using fastcorner::detail::concrete_kernel;
 using fastcorner::detail::decode_cpuid;
 using fastcorner::detail::find_kernel;
 
 // CPUID bits (Intel SDM vol. 2A, CPUID; AMD's are the same for these)
 constexpr unsigned kSse2 = 1u << 26;                                   // leaf 1 EDX
-constexpr unsigned kSsse3 = 1u << 9, kSse41 = 1u << 19, kSse42 = 1u << 20,  // leaf 1 ECX
+constexpr unsigned kSse3 = 1u << 0, kSsse3 = 1u << 9, kSse41 = 1u << 19, kSse42 = 1u << 20,  // leaf 1 ECX
     kPopcnt = 1u << 23, kOsxsave = 1u << 27, kAvx = 1u << 28;
 constexpr unsigned kAvx2 = 1u << 5, kAvx512f = 1u << 16, kAvx512dq = 1u << 17,  // leaf 7 EBX
     kAvx512cd = 1u << 28, kAvx512bw = 1u << 30, kAvx512vl = 1u << 31;
@@ -57,7 +59,7 @@ CpuidFacts haswell() {
   CpuidFacts f = intel();
   f.max_leaf = 13;
   f.leaf1_edx = kSse2;
-  f.leaf1_ecx = kSsse3 | kSse41 | kSse42 | kPopcnt | kOsxsave | kAvx;
+  f.leaf1_ecx = kSse3 | kSsse3 | kSse41 | kSse42 | kPopcnt | kOsxsave | kAvx;
   f.leaf7_ebx = kAvx2;
   f.xcr0 = kXcr0Ymm;
   return f;
@@ -262,6 +264,11 @@ TEST(ChooseKernel, ForcingAKernelTheCpuCannotRunFallsBack) {
   EXPECT_STRNE(c.fallback_reason, "");
 }
 
+// The Highway target "hwy" runs on Haswell: the first of AVX2 and SSE4 compiled in.
+const char* best_hwy_on_haswell() {
+  return compiled("hwy-avx2") ? "hwy-avx2" : compiled("hwy-sse4") ? "hwy-sse4" : nullptr;
+}
+
 TEST(ChooseKernel, ForcingAKernelTheCpuRunsIsHonoured) {
   const CpuFeatures hsw = decode_cpuid(haswell());
   const bool hwy_x86 = compiled("hwy-avx3") || compiled("hwy-avx2") || compiled("hwy-sse4");
@@ -269,10 +276,29 @@ TEST(ChooseKernel, ForcingAKernelTheCpuRunsIsHonoured) {
     if (!compiled(name) || (std::strcmp(name, "hwy") == 0 && !hwy_x86)) continue;
     SCOPED_TRACE(name);
     const AutoChoice c = choose_kernel(hsw, name);
-    EXPECT_STREQ(c.kernel->name, name);
+    EXPECT_STREQ(c.kernel->name, name == std::string("hwy") ? best_hwy_on_haswell() : name);
     EXPECT_STREQ(c.fallback_reason, "");
     EXPECT_STREQ(c.basis, "forced by FASTCORNER_KERNEL");
   }
+}
+
+// "hwy" stands for the best Highway target the CPU runs: forced, that target's entry runs
+// and is reported (it was reported as "hwy", with the AVX2 NMS beside hwy-avx3's 64-pixel
+// steps: a review session, twenty-eighth session); every other entry stands for itself.
+TEST(ChooseKernel, HwyRunsAsTheTargetItStandsFor) {
+  const KernelEntry* hwy = find_kernel("hwy");
+  ASSERT_NE(hwy, nullptr);
+  const std::pair<CpuidFacts, const char*> cpus[] = {
+      {haswell(), best_hwy_on_haswell()},
+      {skylake_x(), compiled("hwy-avx3") ? "hwy-avx3" : best_hwy_on_haswell()},
+  };
+  for (const auto& cpu : cpus) {
+    if (cpu.second == nullptr) continue;  // no x86 Highway target compiled in
+    const KernelEntry* ran = concrete_kernel(hwy, decode_cpuid(cpu.first));
+    EXPECT_STREQ(ran->name, cpu.second);
+    EXPECT_EQ(find_kernel(cpu.second), ran);
+  }
+  EXPECT_EQ(concrete_kernel(find_kernel("avx2"), decode_cpuid(skylake_x())), find_kernel("avx2"));
 }
 
 TEST(ChooseKernel, UnsetEmptyAutoAndBogusNames) {
@@ -332,10 +358,18 @@ TEST(KernelSupport, EachKernelOnEachCpu) {
   no_vl.leaf7_ebx &= ~kAvx512vl;
   EXPECT_FALSE(find_kernel("hwy-avx3")->supported(decode_cpuid(no_vl)));
   EXPECT_TRUE(find_kernel("xsimd-avx512")->supported(decode_cpuid(no_vl)));
-  CpuidFacts no_popcnt = ice_lake();
-  no_popcnt.leaf1_ecx &= ~kPopcnt;
-  EXPECT_FALSE(find_kernel("avx512-vbmi2")->supported(decode_cpuid(no_popcnt)));
-  EXPECT_TRUE(find_kernel("avx512")->supported(decode_cpuid(no_popcnt)));
+  // -msse4.2 also enables SSE3, SSSE3 and POPCNT, and -mavx2 and -mavx512* all of -msse4.2
+  // (GCC 12), so every kernel built with them needs them: hwy-sse4 was "supported" without
+  // SSSE3, whose pshufb its code holds (a review session; a VM may hide such bits).
+  for (const unsigned bit : {kSse3, kSsse3, kSse41, kSse42, kPopcnt}) {
+    SCOPED_TRACE(bit);
+    CpuidFacts missing = ice_lake();
+    missing.leaf1_ecx &= ~bit;
+    for (const char* name : {"hwy-sse4", "avx2", "xsimd-avx2", "hwy-avx2", "avx512", "avx512-vbmi2",
+                             "xsimd-avx512", "hwy-avx3"})
+      EXPECT_FALSE(find_kernel(name)->supported(decode_cpuid(missing))) << name;
+    EXPECT_TRUE(find_kernel("sse2")->supported(decode_cpuid(missing)));
+  }
 }
 
 // Options::kernel naming a kernel the CPU cannot run: kernel_unavailable, with the reason.

@@ -43,18 +43,23 @@ Canvas noise_image() {
 
 TEST(ForcedByEnvironment, UsableKernelRunsOthersFallBackWithAReason) {
   const char* env = std::getenv("FASTCORNER_KERNEL");
-  const std::string requested = env ? env : "";
+  std::string requested = env ? env : "";
   const fastcorner::DispatchInfo d = fastcorner::dispatch_info();
   ASSERT_NE(d.active_kernel, nullptr);
   ASSERT_NE(d.requested, nullptr);
   ASSERT_NE(d.fallback_reason, nullptr);
+  // The dispatcher keeps a copy of at most 63 bytes; a longer value is cut and ends in "..."
+  if (requested.size() > 63) requested = requested.substr(0, 60) + "...";
   EXPECT_EQ(requested, d.requested);
 
   const KernelEntry* named = requested.empty() || requested == "auto"
                                  ? nullptr
                                  : fastcorner::detail::find_kernel(requested.c_str());
   const bool honoured = named != nullptr && fastcorner::detail::usable(*named);
-  const char* expected = honoured ? named->name : best_auto_kernel()->name;
+  // "hwy" runs, and is reported as, the Highway target it stands for
+  const char* expected =
+      honoured ? fastcorner::detail::concrete_kernel(named, fastcorner::detail::cpu_features())->name
+               : best_auto_kernel()->name;
   EXPECT_STREQ(d.active_kernel, expected) << "FASTCORNER_KERNEL='" << requested << "'";
   // The basis names the rule that chose: the variable, the AMD rule, or the list's order.
   ASSERT_NE(d.basis, nullptr);
@@ -120,7 +125,16 @@ TEST(PerCallForcing, EveryKernelByName) {
     const Result r = detector.detect(img.view(), o, out, 4);
     if (k.compiled && k.supported) {
       EXPECT_EQ(r.status, Status::truncated);  // far more than 4 corners
-      EXPECT_STREQ(r.kernel, k.name);          // the forced kernel is the one that ran
+      // the forced kernel is the one that ran; "hwy" is reported as the target it ran (it was
+      // reported as "hwy", and the frame took the AVX2 NMS beside hwy-avx3: a review session)
+      if (std::strcmp(k.name, "hwy") == 0) {
+        EXPECT_EQ(std::strncmp(r.kernel, "hwy-", 4), 0) << r.kernel;
+        EXPECT_STREQ(r.kernel, fastcorner::detail::concrete_kernel(fastcorner::detail::find_kernel("hwy"),
+                                                                   fastcorner::detail::cpu_features())
+                                   ->name);
+      } else {
+        EXPECT_STREQ(r.kernel, k.name);
+      }
       EXPECT_EQ(r.found, want.size());
     } else {
       EXPECT_EQ(r.status, Status::kernel_unavailable) << fastcorner::status_name(r.status);

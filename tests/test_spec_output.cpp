@@ -73,7 +73,7 @@ TEST_P(OutputTest, Truncation) {
       EXPECT_EQ(r.found, all.size());
       EXPECT_EQ(r.written, std::min(capacity, all.size()));
       EXPECT_EQ(r.status, capacity < all.size() ? Status::truncated : Status::ok);
-      EXPECT_STREQ(r.kernel, kernel());
+      EXPECT_TRUE(runs_as(r.kernel, kernel())) << r.kernel;
       if (capacity < all.size()) {
         EXPECT_NE(std::strstr(r.message, capacity == 0 ? "none written" : "the first ones"), nullptr) << r.message;
       }

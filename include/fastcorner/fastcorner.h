@@ -131,6 +131,17 @@ typedef struct fc_kernel_info {
 /* Returns FC_INVALID_ARGUMENT for an index out of range. */
 fc_status fc_get_kernel_info(size_t index, fc_kernel_info* info);
 
+/* The dispatcher's choice for `auto`, made once per process (fastcorner.hpp, DispatchInfo):
+ * the kernel it runs, the value of FASTCORNER_KERNEL ("" if unset), why that value was not
+ * honoured ("" if it was, or was not set) and the rule that chose the kernel. Static storage. */
+typedef struct fc_dispatch_info {
+  const char* active_kernel;
+  const char* requested;
+  const char* fallback_reason;
+  const char* basis;
+} fc_dispatch_info;
+fc_dispatch_info fc_get_dispatch_info(void);
+
 const char* fc_version(void);
 
 #ifdef __cplusplus

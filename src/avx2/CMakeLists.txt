@@ -1,6 +1,7 @@
 # The AVX2 kernel (x86 only). Off with -DFASTCORNER_WITH_AVX2=OFF; skipped with a warning
-# when the compiler cannot build AVX2 intrinsics. Only -mavx2: the dispatcher checks AVX2
-# (and the OS's YMM state), nothing more, so no BMI/POPCNT/LZCNT flags.
+# when the compiler cannot build AVX2 intrinsics. Only -mavx2, which in GCC also enables
+# SSE3 to SSE4.2 and POPCNT: the dispatcher checks all of them (has_avx2 in
+# dispatch/registry.cpp) and the OS's YMM state. No BMI/LZCNT/FMA flags.
 if(FASTCORNER_X86)
   option(FASTCORNER_WITH_AVX2 "Build the hand-written AVX2 kernel" ON)
   if(FASTCORNER_WITH_AVX2)

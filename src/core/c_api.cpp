@@ -109,6 +109,11 @@ fc_status fc_get_kernel_info(size_t index, fc_kernel_info* info) {
   return FC_OK;
 }
 
+fc_dispatch_info fc_get_dispatch_info(void) {
+  const fastcorner::DispatchInfo d = fastcorner::dispatch_info();
+  return fc_dispatch_info{d.active_kernel, d.requested, d.fallback_reason, d.basis};
+}
+
 const char* fc_version(void) { return fastcorner::version(); }
 
 }  // extern "C"

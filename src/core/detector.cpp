@@ -93,7 +93,7 @@ const KernelEntry* resolve_kernel(const char* name, const CpuFeatures& features,
     error = {Status::kernel_unavailable, "this CPU cannot run this kernel"};
     return nullptr;
   }
-  return k;
+  return concrete_kernel(k, features);
 }
 
 const KernelEntry* validate_call(const ImageView& image, const Options& options,

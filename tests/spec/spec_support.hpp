@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <cstdint>
 #include <cstdlib>
 #include <string>
@@ -141,6 +142,12 @@ inline Options options(Pattern pattern, int threshold, Comparison cmp = Comparis
   return o;
 }
 
+// Whether `ran` (Result::kernel) is what a call naming kernel `name` runs: that kernel, or
+// for "hwy" the Highway target it stands for ("hwy-avx3", ...), which the result names.
+inline bool runs_as(const char* ran, const char* name) {
+  return std::strcmp(ran, name) == 0 || (std::strcmp(name, "hwy") == 0 && std::strncmp(ran, "hwy-", 4) == 0);
+}
+
 // Detects with the given kernel; a non-ok status fails the test and returns nothing.
 inline std::vector<Keypoint> detect(const fastcorner::ImageView& view, Options o, const char* kernel) {
   o.kernel = kernel;
@@ -149,7 +156,7 @@ inline std::vector<Keypoint> detect(const fastcorner::ImageView& view, Options o
   const Result r = detector.detect(view, o, out);
   EXPECT_EQ(r.status, Status::ok) << r.message;
   if (r.status == Status::ok) {
-    EXPECT_STREQ(r.kernel, kernel);
+    EXPECT_TRUE(runs_as(r.kernel, kernel)) << r.kernel << " ran for " << kernel;
   }
   return out;
 }
