@@ -7,7 +7,7 @@
 #
 # A function may hold ymm when its demangled name has an ISA token: avx2, avx512..., or
 # Highway's N_AVX2 / N_AVX3... (namespaces such as fastcorner::avx2, template arguments
-# such as xsimd::avx2); zmm only with avx512... or N_AVX3.... So that the check can fail,
+# such as xsimd::avx2 or xsimd::avx); zmm only with avx512... or N_AVX3.... So that the check can fail,
 # it also insists on finding ymm in fastcorner::avx2 and zmm in fastcorner::avx512 when
 # those kernels are compiled in.
 #
@@ -33,7 +33,9 @@ report=$(objdump -d -C --no-show-raw-insn "$lib" | awk '
   /vzeroupper/ { if (sym in entry) entry[sym]++ }
   /%ymm/ || /%zmm/ {
     s = lower(sym)
-    wide_ok = (s ~ /(^|[^a-z0-9])(n_)?avx(2|3|512)/)
+    # (xsimd::avx too: xsimd builds its AVX2 batches on its AVX ones, and in an unoptimised
+    # build their conversions stay functions of their own, named for AVX)
+    wide_ok = (s ~ /(^|[^a-z0-9])(n_)?avx(2|3|512|[^a-z0-9]|$)/)
     zmm_ok = (s ~ /(^|[^a-z0-9])(n_)?avx(3|512)/)
     if ($0 ~ /%zmm/) {
       if (!zmm_ok) bad[obj " :: " sym " (zmm)"]++

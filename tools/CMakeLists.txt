@@ -5,12 +5,19 @@
 # The trainer must build even when the generated trees in src/tree/ are missing or broken
 # (it is what regenerates them), so it does not link libfastcorner: it takes only the
 # pattern geometry (src/core/patterns.cpp) and decodes images with stb_image itself.
-add_executable(train_tree train_tree.cpp id3_tree.cpp tree_codegen.cpp gray_image.cpp
-  ${PROJECT_SOURCE_DIR}/src/core/patterns.cpp)
-target_include_directories(train_tree PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}
-  ${PROJECT_SOURCE_DIR}/include)
-target_compile_options(train_tree PRIVATE -Wall -Wextra)
-set_source_files_properties(gray_image.cpp TARGET_DIRECTORY train_tree PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+# Without stb (Debian: libstb-dev) it is left out, as the CLI leaves out its formats.
+find_path(FASTCORNER_TOOLS_STB_DIR stb/stb_image.h)
+if(FASTCORNER_TOOLS_STB_DIR)
+  add_executable(train_tree train_tree.cpp id3_tree.cpp tree_codegen.cpp gray_image.cpp
+    ${PROJECT_SOURCE_DIR}/src/core/patterns.cpp)
+  target_include_directories(train_tree PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}
+    ${PROJECT_SOURCE_DIR}/include)
+  target_include_directories(train_tree SYSTEM PRIVATE ${FASTCORNER_TOOLS_STB_DIR})
+  target_compile_options(train_tree PRIVATE -Wall -Wextra)
+  set_source_files_properties(gray_image.cpp TARGET_DIRECTORY train_tree PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+else()
+  message(WARNING "stb_image not found (Debian: libstb-dev): tools/train_tree is not built")
+endif()
 
 # The other tools link the library and read images through the CLI's fastcorner_imageio.
 add_library(fastcorner_tools_common STATIC tools_gray_image.cpp)

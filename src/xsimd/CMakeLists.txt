@@ -29,8 +29,11 @@ if(FASTCORNER_X86)
   set(xsimd_kernels xsimd_sse2 xsimd_avx2 xsimd_avx512)
   # Without optimisation GCC 12 defines some AVX-512 intrinsics as macros that cast their
   # arguments, and xsimd 8.1's AVX-512BW select passes them batches: a Debug build failed
-  # ("invalid cast ... to '__v64qi'"). That one file is optimised a little in Debug.
-  target_compile_options(fastcorner_kernel_xsimd_avx512 PRIVATE $<$<CONFIG:Debug>:-O1>)
+  # ("invalid cast ... to '__v64qi'"). That one file is optimised a little in every
+  # configuration but the optimised ones CMake defines (Debug, None as debhelper passes it,
+  # a project's own such as Coverage: a review session found None failing).
+  target_compile_options(fastcorner_kernel_xsimd_avx512 PRIVATE
+    $<$<NOT:$<OR:$<CONFIG:Release>,$<CONFIG:RelWithDebInfo>,$<CONFIG:MinSizeRel>>>:-O1>)
 elseif(FASTCORNER_ARM)
   set(neon_flags "")
   if(NOT CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64)$")
