@@ -29,6 +29,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <memory>
 #include <string>
 #include <vector>
@@ -134,7 +135,9 @@ int main(int argc, char** argv) {
         const auto start = std::chrono::steady_clock::now();
         b.detect(b.detector, &timed, &options, out.data(), out.size(), &result);
         t[side] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() * 1e3;
-        if (result.status != FC_OK || std::string(result.kernel) != kernel) {
+        // ("hwy" runs, and since the twenty-eighth session names, the Highway target it stands for)
+        const std::string ran = result.kernel ? result.kernel : "";
+        if (result.status != FC_OK || (ran != kernel && !(std::strcmp(kernel, "hwy") == 0 && ran.compare(0, 4, "hwy-") == 0))) {
           std::fprintf(stderr, "detector_ab: %s: %s (kernel %s)\n", frame.photo.c_str(),
                        result.message ? result.message : "failed", result.kernel ? result.kernel : "none");
           return 2;

@@ -49,7 +49,10 @@ int main(int argc, char** argv) {
     const bool own = frame.size.find("-own") != std::string::npos;
     const int n = own ? iterations : iterations / 4;
     fastcorner::Result r = detector.detect(frame.view(), options, out.data(), out.size());
-    if (r.status != fastcorner::Status::ok || std::strcmp(r.kernel, argv[1]) != 0) {
+    // ("hwy" runs, and names, the Highway target it stands for)
+    const bool ran_it = std::strcmp(r.kernel, argv[1]) == 0 ||
+                        (std::strcmp(argv[1], "hwy") == 0 && std::strncmp(r.kernel, "hwy-", 4) == 0);
+    if (r.status != fastcorner::Status::ok || !ran_it) {
       std::fprintf(stderr, "detector_loop: %s: %s (kernel %s)\n", frame.photo.c_str(),
                    r.message ? r.message : "failed", r.kernel);
       return 1;
