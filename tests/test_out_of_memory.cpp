@@ -240,6 +240,46 @@ TEST(NoAllocation, WarmedUpFramesOfOtherSizesAllocateNothing) {
   }
 }
 
+// Threads that cannot be had, or the memory a threaded frame needs beyond one thread's (the
+// bands' lists, the helpers' workspaces): the frame runs on the threads it gets, at worst on
+// the calling thread alone, and gives one thread's result (SPEC section 6). Every allocation
+// after the n-th is refused, for each n until a frame got all it asked for; a warmed-up
+// detector writing into a buffer needs none on one thread. (A frame whose helpers were all
+// refused failed with out_of_memory where one thread succeeds: a review session,
+// twenty-eighth session.)
+TEST(OutOfThreads, AFrameRunsOnTheThreadsItGets) {
+  const std::vector<std::uint8_t> pixels = frame(640, 480, true);
+  const fastcorner::ImageView view{pixels.data(), 640, 480, 640};
+  fastcorner::detail::set_min_pixels_per_thread(0);
+  const fastcorner::Options one_thread;
+  std::vector<Keypoint> want;
+  {
+    fastcorner::Detector reference;
+    ASSERT_TRUE(reference.detect(view, one_thread, want).ok());
+  }
+  ASSERT_GT(want.size(), 100u);
+  std::vector<Keypoint> buffer(want.size() + 10);
+  for (const int threads : {2, 4}) {
+    bool complete = false;
+    for (int allowed = 0; allowed < 200 && !complete; ++allowed) {
+      SCOPED_TRACE("threads " + std::to_string(threads) + ", allocations allowed " + std::to_string(allowed));
+      fastcorner::Detector detector;
+      ASSERT_TRUE(detector.detect(view, one_thread, buffer.data(), buffer.size()).ok());  // warmed up
+      fastcorner::Options options;
+      options.threads = threads;
+      g_allowed.store(allowed);
+      const fastcorner::Result r = detector.detect(view, options, buffer.data(), buffer.size());
+      complete = g_allowed.load() > 0;  // it asked for fewer than it was allowed
+      g_allowed.store(-1);
+      EXPECT_EQ(r.status, Status::ok) << r.message;
+      ASSERT_EQ(r.written, want.size());
+      EXPECT_EQ(std::memcmp(buffer.data(), want.data(), want.size() * sizeof(Keypoint)), 0);
+    }
+    EXPECT_TRUE(complete) << "a threaded frame asked for 200 allocations or more";
+  }
+  fastcorner::detail::set_min_pixels_per_thread(-1);
+}
+
 INSTANTIATE_TEST_SUITE_P(Threads, OutOfMemory, ::testing::Values(1, 2, 4),
                          [](const ::testing::TestParamInfo<int>& info) {
                            return "threads" + std::to_string(info.param);

@@ -329,7 +329,6 @@ Result detect_rows_appending(Workspace& ws, const ImageView& image, const Option
   return r;
 }
 
-namespace {
 // The vector form on one thread: gathered in ws.staged, then copied, so that an error leaves
 // `out` as it was.
 Result detect_rows_vector(Workspace& ws, const ImageView& image, const Options& options,
@@ -346,7 +345,6 @@ Result detect_rows_vector(Workspace& ws, const ImageView& image, const Options& 
   r.written = out.size();
   return r;
 }
-}  // namespace
 
 // Threads: whole row bands go to the Detector's pool (parallel_detect.cpp), created on the
 // first threaded frame and kept.
@@ -388,9 +386,15 @@ Result Detector::detect(const ImageView& image, const Options& options, Keypoint
                         std::size_t capacity) noexcept {
   if (impl_ == nullptr) return no_workspace();
   const int threads = detail::plan_participants(image, options);
-  if (threads > 1 && detail::parallel_state(*impl_) != nullptr)
-    return detail::detect_parallel(*impl_->parallel, impl_->workspace, image, options, threads,
-                                   out, capacity, nullptr);
+  if (threads > 1 && detail::parallel_state(*impl_) != nullptr) {
+    // A threaded frame needs more memory than one thread's (its bands' lists, the helpers'
+    // workspaces): when it cannot be had, the frame runs on the calling thread alone, whose
+    // result is the threaded one's by SPEC section 6 (and is out_of_memory only if one
+    // thread's memory cannot be had either). Nothing of the caller's was touched.
+    const Result r = detail::detect_parallel(*impl_->parallel, impl_->workspace, image, options,
+                                             threads, out, capacity, nullptr);
+    if (r.status != Status::out_of_memory) return r;
+  }
   return detail::detect_into(impl_->workspace, image, options, 0,
                              image.height > 0 ? image.height : 0, out, capacity);
 }
@@ -399,9 +403,11 @@ Result Detector::detect(const ImageView& image, const Options& options,
                         std::vector<Keypoint>& out) noexcept {
   if (impl_ == nullptr) return no_workspace();
   const int threads = detail::plan_participants(image, options);
-  if (threads > 1 && detail::parallel_state(*impl_) != nullptr)
-    return detail::detect_parallel(*impl_->parallel, impl_->workspace, image, options, threads,
-                                   nullptr, 0, &out);
+  if (threads > 1 && detail::parallel_state(*impl_) != nullptr) {
+    const Result r = detail::detect_parallel(*impl_->parallel, impl_->workspace, image, options,
+                                             threads, nullptr, 0, &out);
+    if (r.status != Status::out_of_memory) return r;  // else one thread, as above
+  }
   return detail::detect_rows_vector(impl_->workspace, image, options, 0,
                                     image.height > 0 ? image.height : 0, out);
 }

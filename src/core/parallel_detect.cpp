@@ -139,8 +139,16 @@ Result detect_parallel(ParallelState& state, Workspace& caller_workspace,
   }
   result.kernel = kernel->name;
 
-  // If the system refuses some threads, run with those it gave (same output).
+  // If the system refuses some threads, run with those it gave (same output); if it gave
+  // none, the calling thread's own path, which writes into the caller's output and needs no
+  // list of its own (a refused thread often means memory is short: a review session found
+  // such frames failing with out_of_memory where one thread succeeds).
   participants = std::min(participants, 1 + state.pool.ensure_helpers(participants - 1));
+  if (participants < 2) {
+    const int height = image.height > 0 ? image.height : 0;
+    return out_vector != nullptr ? detect_rows_vector(caller_workspace, image, options, 0, height, *out_vector)
+                                 : detect_into(caller_workspace, image, options, 0, height, out, capacity);
+  }
   const int bands = plan_bands(image.height, participants, state.band_bounds);
   const std::size_t n_bands = static_cast<std::size_t>(bands);
   if (bands == 0 || !grow_to(state.helper_workspaces, static_cast<std::size_t>(participants - 1)) ||
