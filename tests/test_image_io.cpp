@@ -122,6 +122,19 @@ __attribute__((noinline)) void dirty_stack() {
   for (std::size_t i = 0; i < sizeof junk; ++i) junk[i] = 0xab;
 }
 
+// `file` is a 4x1 image of indices 0, 1, 255, 0 into a palette of one entry of gray 124:
+// loaded after the stack was dirtied, the indices past the palette must read black.
+void expect_one_entry_palette(const std::string& file) {
+  dirty_stack();
+  GrayImage image;
+  std::string error;
+  ASSERT_TRUE(fastcorner::io::load_gray(file, image, error)) << file << ": " << error;
+  ASSERT_EQ(image.width, 4);
+  ASSERT_EQ(image.height, 1);
+  const std::uint8_t want[4] = {124, 0, 0, 124};
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(image.data()[i], want[i]) << file << ", pixel " << i;
+}
+
 TEST_F(ImageIo, PgmWithCommentsEverywhere) {
   std::string file = write("c.pgm", "P5# after magic\n#full line\n 3 # w\n2\n# before maxval\n255\n"
                                     "\x01\x02\x03\x04\x05\xff");
@@ -321,17 +334,7 @@ TEST_F(ImageIo, PaletteIndexBeyondThePaletteIsBlack) {
   const std::string plte = png_chunk("PLTE", "\xc8\x64\x32");
   const std::string png = png_file(4, 1, 8, 3, plte, std::string("\x00\x00\x01\xff\x00", 5));
   const std::string file = write("short_palette.png", png);
-  for (int run = 0; run < 2; ++run) {
-    dirty_stack();
-    GrayImage image;
-    std::string error;
-    ASSERT_TRUE(fastcorner::io::load_gray(file, image, error)) << error;
-    ASSERT_EQ(image.width, 4);
-    EXPECT_EQ(image.data()[0], 124);
-    EXPECT_EQ(image.data()[1], 0);
-    EXPECT_EQ(image.data()[2], 0);
-    EXPECT_EQ(image.data()[3], 124);
-  }
+  for (int run = 0; run < 2; ++run) expect_one_entry_palette(file);
 }
 
 TEST(GrayFromRgb, Bt601IntegerFormula) {
@@ -625,14 +628,7 @@ TEST_F(ImageIo, BmpDecodesAndATruncatedOneIsRefused) {
                               le32(2835) + le32(1) + le32(0) + std::string("\x32\x64\xc8\x00", 4) +
                               std::string("\x00\x01\xff\x00", 4);
   ASSERT_EQ(indexed.size(), 62u);
-  const std::string indexed_file = write("indexed.bmp", indexed);
-  dirty_stack();
-  ASSERT_TRUE(fastcorner::io::load_gray(indexed_file, image, error)) << error;
-  ASSERT_EQ(image.width, 4);
-  EXPECT_EQ(image.data()[0], 124);
-  EXPECT_EQ(image.data()[1], 0);
-  EXPECT_EQ(image.data()[2], 0);
-  EXPECT_EQ(image.data()[3], 124);
+  expect_one_entry_palette(write("indexed.bmp", indexed));
   // RLE (1) stb refuses itself, with its own reason.
   std::string rle = bmp;
   rle.replace(30, 4, le32(1));
