@@ -4,6 +4,7 @@
 #   <prefix>/include/fastcorner/fastcorner.h, .hpp
 #   <prefix>/lib/cmake/fastcorner/              find_package(fastcorner) -> fastcorner::fastcorner
 #   <prefix>/lib/pkgconfig/fastcorner.pc
+#   <prefix>/share/doc/fastcorner/LICENSE
 #
 # The kernel object libraries are already inside libfastcorner.a ($<TARGET_OBJECTS> sources,
 # docs/STYLE.md pitfall 7), so the export set holds the one target and nothing else. Both
@@ -18,6 +19,7 @@ install(TARGETS fastcorner EXPORT fastcornerTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES include/fastcorner/fastcorner.h include/fastcorner/fastcorner.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fastcorner)
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(EXPORT fastcornerTargets NAMESPACE fastcorner:: DESTINATION ${FASTCORNER_CMAKE_DIR})
 
 configure_package_config_file(cmake/fastcornerConfig.cmake.in

@@ -26,7 +26,8 @@ install_tree() {
   cmake --install "$build" --prefix "$tmp/$name" >/dev/null
   for f in lib/libfastcorner.a include/fastcorner/fastcorner.h include/fastcorner/fastcorner.hpp \
            lib/cmake/fastcorner/fastcornerConfig.cmake lib/cmake/fastcorner/fastcornerConfigVersion.cmake \
-           lib/cmake/fastcorner/fastcornerTargets.cmake lib/pkgconfig/fastcorner.pc; do
+           lib/cmake/fastcorner/fastcornerTargets.cmake lib/pkgconfig/fastcorner.pc \
+           share/doc/fastcorner/LICENSE; do
     [ -f "$tmp/$name/$f" ] || { echo "50-install: $name: $f was not installed" >&2; exit 1; }
   done
   # Every member of the archive has a name of its own, so a product that merges it into its
