@@ -145,7 +145,11 @@ int main(int argc, char** argv) {
                                                     : "not built with OpenCV");
   benchmark::AddCustomContext("floor_reader", fastcorner_bench::floor_reader_name());
   benchmark::AddCustomContext("images", images);
-  benchmark::RunSpecifiedBenchmarks();
+  const std::size_t ran = benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
+  if (ran == 0) {  // a filter that matches nothing: no results, so not a success
+    std::fprintf(stderr, "fastcorner_bench: no case matches the filter (--benchmark_list_tests lists them)\n");
+    return 1;
+  }
   return 0;
 }

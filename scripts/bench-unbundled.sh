@@ -26,12 +26,13 @@ if [ ! -f "$dir/photos/${photos[-1]}" ]; then
   cp "$dir/deb/root/usr/share/doc/opencv-doc/copyright" "$dir/photos/COPYRIGHT-opencv-doc"
   rm -rf "$dir/deb"
 fi
+# The load before the build: sampled after it, it records the build's own -j2 load.
+load_before=$(cut -d' ' -f1-3 /proc/loadavg)
 echo "== building the harness in $build/"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DFASTCORNER_BUILD_TESTS=OFF >/dev/null
 cmake --build "$build" -j"$(nproc)" --target fastcorner_bench >/dev/null
 frames='([0-9]+x[0-9]+-own|1920x1080)'
 filter="^matrix/(avx2|avx512|avx512-vbmi2|sse2)/9_16/nms/[^/]+/$frames\$|^matrix/(avx2|avx512)/(7_12|5_8)/nms/[^/]+/$frames\$|^baseline/sse2/[^/]+/$frames\$|^pairs/(avx512|avx512-vbmi2)/avx2/[^/]+/$frames\$"
-load_before=$(cut -d' ' -f1-3 /proc/loadavg)
 echo "== $build/bench/fastcorner_bench on $dir/photos (a few minutes)"
 "$build/bench/fastcorner_bench" --images="$dir/photos" --benchmark_filter="$filter" \
   --benchmark_min_time=0.5 --benchmark_out=out/benchmarks-unbundled.json \
@@ -40,5 +41,5 @@ load_after=$(cut -d' ' -f1-3 /proc/loadavg)
 python3 scripts/bench_report.py out/benchmarks-unbundled.json \
   --markdown docs/benchmarks-unbundled.md \
   --command "scripts/bench-unbundled.sh${*:+ $*}" --per-frame \
-  --note "load average (1, 5, 15 min) before the run: $load_before; after: $load_after"
+  --note "load average (1, 5, 15 min) before the build: $load_before; after the run: $load_after"
 echo "== results: docs/benchmarks-unbundled.md (raw: out/benchmarks-unbundled.json)"

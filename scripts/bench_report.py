@@ -43,11 +43,24 @@ def size_key(size):
 
 
 def parse(results):
-    rows = []
+    """One row per case. With --benchmark_repetitions a case has several iteration rows and
+    a median aggregate: the median stands for the case (its counters are the medians of the
+    repetitions' counters), so no case counts twice in a table or a mean."""
+    iterations, medians = {}, {}
     for b in results.get("benchmarks", []):
-        if b.get("run_type", "iteration") != "iteration" or b.get("error_occurred"):
+        if b.get("error_occurred"):
             continue
-        name = re.sub(r"/real_time$", "", b["name"])
+        name = re.sub(r"/real_time$", "", b.get("run_name", b["name"]))
+        if b.get("run_type", "iteration") == "iteration":
+            iterations.setdefault(name, []).append(b)
+        elif b.get("aggregate_name") == "median":
+            medians[name] = b
+    rows = []
+    for name, runs in iterations.items():
+        if len(runs) > 1 and name not in medians:
+            print(f"bench_report.py: {name} ran {len(runs)} times without a median aggregate; "
+                  "the first run stands for it", file=sys.stderr)
+        b = medians[name] if len(runs) > 1 and name in medians else runs[0]
         rows.append(dict(b, name=name, parts=name.split("/")))
     return rows
 
@@ -73,6 +86,11 @@ def down(value, digits=2):
     return f"{math.floor(value * scale + 1e-9) / scale:.{digits}f}"
 
 
+def times(value):
+    """A multiple such as 12.3x, or "-" where nothing was measured."""
+    return "-" if value is None else f"{fmt(value, 1)}x"
+
+
 def ratio_cell(row):
     if "cv_ms" not in row:
         return "-"
@@ -92,7 +110,7 @@ def headline_table(rows):
             f"| {r['parts'][1]} | {r['parts'][2].replace('-own', ' (own)')} | "
             f"{r['keypoints']:.0f} | {fmt(r['ms'], 3)} | {fmt(r['MPix_s'])} | "
             f"{fmt(r.get('cv_ms'), 3)} | {fmt(r.get('cv_MPix_s'))} | {ratio_cell(r)} | "
-            f"{fmt(r['x_floor'], 1)}x | {fmt(r.get('cv_x_floor'), 1)}x |"
+            f"{fmt(r['x_floor'], 1)}x | {times(r.get('cv_x_floor'))} |"
         )
     return lines
 
@@ -202,29 +220,30 @@ def geomean(values):
     return product ** (1.0 / len(values))
 
 
-def bars_table(matrix, baseline):
-    """The issues' speed bars from this run: photographs at their own size and 1920x1080."""
+def bars_table(matrix, baseline, failed_names=()):
+    """The issues' speed bars from this run: photographs at their own size and 1920x1080.
+    A cell counts its frames against every frame of the run: a case that reported an error
+    (failed_names) or whose keypoints differ from cv::FAST's is named in the cell, since
+    leaving the worst frame out would flatter the bar."""
     frames = lambda size: size.endswith("-own") or size == "1920x1080"
     rows = [r for r in matrix if frames(r["parts"][5]) and r["parts"][3] == "nms"]
+    if not any("cv_ms" in r for r in rows):
+        return ["No cv::FAST in this run (the harness was built without OpenCV): the issues' "
+                "bars are ratios to it, so none is computed."]
     kernels = kernels_in_order(rows)
+    failed = [n.split("/") for n in failed_names if n.startswith("matrix/")]
+    failed = [p for p in failed if len(p) == 6 and frames(p[5]) and p[3] == "nms"]
+    all_frames = {(r["parts"][4], r["parts"][5]) for r in rows} | {(p[4], p[5]) for p in failed}
     # Against avx2 through cv::FAST: each case pairs its kernel with cv::FAST in the same
     # iterations, while two kernels' cases run minutes apart, when a shared machine may be
-    # slower or faster. The ratio of their speed-ups cancels that; where either has none
-    # (keypoints differ), the ratio of the raw times stands in.
+    # slower or faster. The ratio of their speed-ups cancels that; a frame where either has
+    # none (keypoints differ) is left out, as in the geomean beside it.
     key = lambda r: (r["parts"][1], r["parts"][2], r["parts"][4], r["parts"][5])
-    ms = {key(r): r["ms"] for r in rows}
     speedup = {key(r): r["speedup"] for r in rows if "speedup" in r}
 
     def vs_avx2_of(k):
-        out = []
-        for (kk, pat, ph, sz), t in ms.items():
-            base = ("avx2", "9_16", ph, sz)
-            if kk != k or pat != "9_16" or base not in ms:
-                continue
-            mine = (kk, pat, ph, sz)
-            out.append(speedup[mine] / speedup[base] if mine in speedup and base in speedup
-                       else ms[base] / t)
-        return out
+        return [v / speedup[("avx2", pat, ph, sz)] for (kk, pat, ph, sz), v in speedup.items()
+                if kk == k and pat == "9_16" and ("avx2", pat, ph, sz) in speedup]
 
     lines = ["| kernel | 9_16 vs cv::FAST: geomean (worst) | 7_12 vs cv::FAST, times only | "
              "5_8 vs cv::FAST, times only | 9_16 speed vs avx2 |",
@@ -239,14 +258,17 @@ def bars_table(matrix, baseline):
             # 9_16's speed-up exists only where the keypoints equal cv::FAST's: a frame that
             # differs is left out of the geomean, and said so here
             if key == "speedup" and len(values) < len(cases):
-                cell += f", **{len(cases) - len(values)} of {len(cases)} frames differ from cv::FAST**"
+                cell += f", **{len(cases) - len(values)} of {len(all_frames)} frames differ from cv::FAST**"
+            errors = sum(1 for p in failed if p[1] == k and p[2] == pattern)
+            if errors and (values or cases):
+                cell += f", **{errors} of {len(all_frames)} frames failed (error)**"
             cells.append(cell)
         g = geomean(vs_avx2_of(k))
         cells.append(down(g) if g else "-")
         lines.append(f"| {k} | " + " | ".join(cells) + " |")
-    n_frames = len({(r["parts"][4], r["parts"][5]) for r in rows})
-    lines += ["", f"Each cell is over the {n_frames} frames (the photographs at their own size and "
-              "at 1920x1080); ratios are rounded down."]
+    n_frames = len(all_frames)
+    lines += ["", f"Each cell is over the {n_frames} frames (unless it says that some are left out): the photographs at their own size and "
+              "at 1920x1080; ratios are rounded down."]
     base_cases = [r for r in baseline if frames(r["parts"][3])]
     base = [r["speedup"] for r in base_cases if "speedup" in r]
     if base:
@@ -347,9 +369,15 @@ def main():
                     help="one table of every kernel's 9_16 speed-up per frame, instead of one "
                          "table of MPix/s per frame size")
     args = ap.parse_args()
-    with open(args.json) as f:
-        results = json.load(f)
+    try:
+        with open(args.json) as f:
+            results = json.load(f)
+    except (OSError, ValueError) as e:
+        sys.exit(f"bench_report.py: cannot read {args.json}: {e}; {args.markdown} left as it was")
     rows = parse(results)
+    if not rows:
+        sys.exit(f"bench_report.py: {args.json} holds no measured case; "
+                 f"{args.markdown} left as it was")
     ctx = results.get("context", {})
     cpu = lscpu()
     by_family = {}
@@ -370,6 +398,11 @@ def main():
           ]
     if args.note:
         md.append(f"- {args.note}.")
+    if not any("cv_ms" in r for r in rows):
+        md.append("- **No cv::FAST in this run**: the harness was built without OpenCV "
+                  f"(opencv_version: {ctx.get('opencv_version', '?')}), so no table has a "
+                  "cv::FAST time or a ratio to it.")
+        print("bench_report.py: no cv::FAST in these results", file=sys.stderr)
     failed = errored(results)
     if failed:
         md.append(f"- **{len(failed)} case(s) reported an error and are left out of every table "
@@ -379,8 +412,10 @@ def main():
     if "headline" in by_family:
         md += ["### fastcorner (default kernel) vs cv::FAST", "",
                "9_16, threshold 20, strict NMS, one thread each, the same pixels, both timed in "
-               "the same iterations (medians). Speed-up = cv::FAST time / fastcorner time, "
-               "reported only where the keypoints (points, order and responses) are identical. "
+               "the same iterations (medians). Speed-up: the median over the iterations of "
+               "cv::FAST's time / fastcorner's time in that iteration (so not always the ratio "
+               "of the two medians beside it), reported only where the keypoints (points, order "
+               "and responses) are identical. "
                "Floor = reading the frame once.", ""]
         md += headline_table(by_family["headline"]) + [""]
     if "memory" in by_family:
@@ -422,9 +457,11 @@ def main():
                "times only, since OpenCV's results are wrong there, SPEC section 7), and the "
                "speed against the avx2 kernel (above 1: faster than avx2), as the geometric "
                "mean of this kernel's speed-up over cv::FAST divided by avx2's, frame by "
-               "frame: each speed-up is paired in its own iterations, while two kernels' cases "
+               "frame (frames where either kernel's keypoints differ from cv::FAST's are left "
+               "out): each speed-up is paired in its own iterations, while two kernels' cases "
                "run minutes apart on a machine that may be shared.", ""]
-        md += bars_table(by_family["matrix"], by_family.get("baseline", [])) + [""]
+        md += bars_table(by_family["matrix"], by_family.get("baseline", []),
+                         [n for n, _ in failed]) + [""]
     if "pairs" in by_family:
         md += ["### Kernel against kernel, timed in the same iterations", "",
                "9_16, t=20, strict NMS, one thread: the two kernels on the same frame in each "

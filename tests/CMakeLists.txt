@@ -1,3 +1,12 @@
+# The benchmark report's script (scripts/bench_report.py) on made-up results: no GoogleTest
+# and no build needed, only Python 3, which scripts/bench.sh installs.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME bench_report COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_bench_report.py)
+else()
+  message(STATUS "Python 3 not found: the bench_report test is not run")
+endif()
+
 # The GoogleTest suite. Natively it uses Debian's libgtest-dev; when cross-compiling it
 # builds GoogleTest for the target from Debian's source package.
 if(CMAKE_CROSSCOMPILING AND EXISTS /usr/src/googletest/CMakeLists.txt)
