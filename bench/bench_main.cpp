@@ -105,6 +105,26 @@ void register_all(const std::vector<Frame>& frames) {
   }
 }
 
+// The CPU's model name from /proc/cpuinfo (x86 "model name"; ARM has no such line), so the
+// JSON says which machine measured it, not the one that later turns it into tables.
+std::string cpu_model() {
+  std::FILE* f = std::fopen("/proc/cpuinfo", "r");
+  if (!f) return "?";
+  char line[512];
+  std::string model = "?";
+  while (std::fgets(line, sizeof line, f)) {
+    if (std::strncmp(line, "model name", 10) != 0) continue;
+    const char* colon = std::strchr(line, ':');
+    if (!colon) continue;
+    model = colon + 1;
+    model.erase(0, model.find_first_not_of(" \t"));
+    model.erase(model.find_last_not_of(" \t\n") + 1);
+    break;
+  }
+  std::fclose(f);
+  return model;
+}
+
 }  // namespace
 }  // namespace fastcorner_bench
 
@@ -145,6 +165,7 @@ int main(int argc, char** argv) {
                                                     : "not built with OpenCV");
   benchmark::AddCustomContext("floor_reader", fastcorner_bench::floor_reader_name());
   benchmark::AddCustomContext("images", images);
+  benchmark::AddCustomContext("cpu_model", fastcorner_bench::cpu_model());
   const std::size_t ran = benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   if (ran == 0) {  // a filter that matches nothing: no results, so not a success

@@ -380,6 +380,10 @@ def main():
                  f"{args.markdown} left as it was")
     ctx = results.get("context", {})
     cpu = lscpu()
+    # The measuring machine's model, where the harness recorded it (lscpu describes the
+    # machine that runs this script, which may be another one)
+    if ctx.get("cpu_model"):
+        cpu["Model name"] = ctx["cpu_model"]
     by_family = {}
     for r in rows:
         by_family.setdefault(r["parts"][0], []).append(r)
