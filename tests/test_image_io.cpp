@@ -148,6 +148,19 @@ TEST_F(ImageIo, PgmWithCommentsEverywhere) {
   for (int i = 0; i < 6; ++i) EXPECT_EQ(image.data()[i], expected[i]) << i;
 }
 
+// Netpbm: a comment runs to the next carriage return or newline, so a file with classic
+// Mac line ends (CR only) keeps its fields after a comment.
+TEST_F(ImageIo, PgmCommentMayEndWithACarriageReturn) {
+  GrayImage image;
+  std::string error;
+  ASSERT_TRUE(fastcorner::io::load_gray(write("cr.pgm", "P5 # comment\r2 1 255\r\x07\x08"), image, error))
+      << error;
+  EXPECT_EQ(image.width, 2);
+  EXPECT_EQ(image.height, 1);
+  EXPECT_EQ(image.data()[0], 7);
+  EXPECT_EQ(image.data()[1], 8);
+}
+
 TEST_F(ImageIo, PgmSmallMaxvalKeepsBytesAsStored) {
   std::string file = write("m.pgm", std::string("P5 2 1 15\n\x0f\xc8", 12));
   GrayImage image;

@@ -240,6 +240,61 @@ TEST(NoAllocation, WarmedUpFramesOfOtherSizesAllocateNothing) {
   }
 }
 
+// A detector warmed up under other rules, then asked for the default one (strict NMS,
+// threshold scores, which has buffers of its own: the marks of the map's steps and a batch's
+// survivors), or warmed up by threaded frames and then given a frame too small to share
+// (the one-thread path, whose vector output is staged in the caller's list): no allocation
+// either way. (Both allocated on their first such frame: an integrator's review, twenty-ninth
+// session.)
+TEST(NoAllocation, TheDefaultRuleAfterAWarmUpUnderOthers) {
+  const std::vector<std::uint8_t> big = frame(640, 480, true), small = frame(64, 48, true);
+  const fastcorner::ImageView views[2] = {{big.data(), 640, 480, 640}, {small.data(), 64, 48, 64}};
+  fastcorner::Detector detector, fresh;
+  fastcorner::Options other = no_nms(1), asymmetric;
+  asymmetric.nms = fastcorner::Nms::asymmetric;
+  std::vector<Keypoint> buffer(1 << 17), want[2];
+  for (int v = 0; v < 2; ++v) {
+    ASSERT_TRUE(fresh.detect(views[v], fastcorner::Options{}, want[v]).ok());
+    ASSERT_GT(want[v].size(), 10u);
+    for (const fastcorner::Options& o : {other, asymmetric})
+      ASSERT_TRUE(detector.detect(views[v], o, buffer.data(), buffer.size()).ok());
+  }
+  Status status[2];
+  bool same_output[2];
+  g_allowed.store(0);
+  for (int v = 1; v >= 0; --v) {
+    const fastcorner::Result r = detector.detect(views[v], fastcorner::Options{}, buffer.data(), buffer.size());
+    status[v] = r.status;
+    same_output[v] = r.written == want[v].size() &&
+                     std::memcmp(buffer.data(), want[v].data(), r.written * sizeof(Keypoint)) == 0;
+  }
+  g_allowed.store(-1);
+  for (int v = 0; v < 2; ++v) {
+    EXPECT_EQ(status[v], Status::ok) << "frame " << v;
+    EXPECT_TRUE(same_output[v]) << "frame " << v;
+  }
+}
+
+TEST(NoAllocation, AFrameTooSmallToShareAfterThreadedOnes) {
+  // 1024x512 is shared by two threads at the library's own sizes (set_min_pixels_per_thread
+  // is left as it is); 480x270 is too small and runs on the calling thread.
+  const std::vector<std::uint8_t> big = frame(1024, 512, true), small = frame(480, 270, true);
+  const fastcorner::ImageView big_view{big.data(), 1024, 512, 1024}, small_view{small.data(), 480, 270, 480};
+  fastcorner::Options two = no_nms(2);
+  fastcorner::Detector detector, fresh;
+  std::vector<Keypoint> want, out;
+  ASSERT_TRUE(fresh.detect(small_view, two, want).ok());
+  (void)fastcorner::detail::take_last_frame_threads();
+  for (int i = 0; i < 2; ++i) ASSERT_TRUE(detector.detect(big_view, two, out).ok());
+  ASSERT_EQ(fastcorner::detail::take_last_frame_threads(), 2) << "the large frame was not threaded";
+  ASSERT_GT(out.size(), want.size());  // the caller's vector has room: only the library's lists count
+  g_allowed.store(0);
+  const Status status = detector.detect(small_view, two, out).status;
+  g_allowed.store(-1);
+  EXPECT_EQ(status, Status::ok);
+  EXPECT_TRUE(same(out, want));
+}
+
 // Threads that cannot be had, or the memory a threaded frame needs beyond one thread's (the
 // bands' lists, the helpers' workspaces): the frame runs on the threads it gets, at worst on
 // the calling thread alone, and gives one thread's result (SPEC section 6). Every allocation

@@ -1,6 +1,7 @@
 // docs/SPEC.md section 1 (and the option rules of sections 3 to 5): each invalid input gives
 // its own status and a message, and nothing is written to the output. The output buffer is
 // filled with a sentinel before every call and must come back unchanged.
+#include <algorithm>
 #include <climits>
 #include <cstdint>
 #include <cstring>
@@ -263,6 +264,45 @@ TEST_P(ValidationTest, NullOutputWithCapacity) {
   EXPECT_EQ(count.status, Status::truncated);
   EXPECT_GT(count.found, 0u);
   EXPECT_EQ(count.written, 0u);
+}
+
+// A buffer inside the image would take keypoints into rows not yet classified (a review
+// found other corners, and Status::ok, with the buffer over the image's lower rows): it is
+// refused, and neither the image nor the buffer changes. One byte of overlap at either end
+// counts; a buffer just past the last pixel does not.
+TEST_P(ValidationTest, OutputOverlappingTheImage) {
+  constexpr int kW = 64, kH = 48;
+  constexpr std::size_t kImageBytes = static_cast<std::size_t>(kW) * kH;
+  alignas(Keypoint) static unsigned char storage[kImageBytes + 64 * sizeof(Keypoint)];
+  std::uint32_t seed = 7;
+  for (unsigned char& b : storage) b = static_cast<unsigned char>((seed = seed * 1103515245u + 12345u) >> 24);
+  std::vector<unsigned char> before(storage, storage + sizeof storage);
+  const fastcorner::ImageView view{storage + sizeof(Keypoint), kW, kH, kW};  // after one keypoint's room
+  fastcorner::Detector detector;
+  struct Case { std::size_t offset, capacity; };
+  const Case overlapping[] = {
+      {0, 2},                                   // the buffer's end reaches the first pixel
+      {sizeof(Keypoint) + kImageBytes / 2, 4},  // inside, over the lower rows
+      {kImageBytes, 64},                        // its first byte is the image's last pixel
+      {0, SIZE_MAX}};                           // a capacity past the end of memory
+  for (const Case& c : overlapping) {
+    Keypoint* out = reinterpret_cast<Keypoint*>(storage + c.offset);
+    const Result r = detector.detect(view, opts(), out, c.capacity);
+    EXPECT_EQ(r.status, Status::invalid_argument) << c.offset;
+    EXPECT_EQ(r.written, 0u);
+    EXPECT_GT(std::strlen(r.message), 0u);
+    EXPECT_EQ(detector.detect_rows(view, opts(), 0, kH, out, c.capacity).status, Status::invalid_argument);
+    EXPECT_TRUE(std::equal(before.begin(), before.end(), storage)) << c.offset;
+  }
+  // adjacent but disjoint, just before the first pixel and just after the last: allowed,
+  // and the image is unchanged
+  const Result ahead = detector.detect(view, opts(), reinterpret_cast<Keypoint*>(storage), 1);
+  EXPECT_TRUE(ahead.status == Status::ok || ahead.status == Status::truncated) << ahead.message;
+  const Result behind = detector.detect(
+      view, opts(), reinterpret_cast<Keypoint*>(storage + sizeof(Keypoint) + kImageBytes), 63);
+  EXPECT_TRUE(behind.status == Status::ok || behind.status == Status::truncated) << behind.message;
+  EXPECT_TRUE(std::equal(before.begin() + sizeof(Keypoint), before.begin() + sizeof(Keypoint) + kImageBytes,
+                         storage + sizeof(Keypoint)));
 }
 
 TEST_P(ValidationTest, RowRangeOutOfTheImage) {

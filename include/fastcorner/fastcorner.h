@@ -64,7 +64,8 @@ typedef enum fc_status {
   FC_UNKNOWN_KERNEL,         /* no kernel has this name */
   FC_KERNEL_UNAVAILABLE,     /* the kernel is not compiled in or this CPU cannot run it */
   FC_OUT_OF_MEMORY,
-  FC_INVALID_ARGUMENT,       /* a NULL detector, image or options, or out NULL with capacity > 0 */
+  FC_INVALID_ARGUMENT,       /* a NULL detector, image or options, out NULL with capacity > 0,
+                                or out overlapping the image */
   FC_STATUS_INT_SIZED_ = 0x7fffffff
 } fc_status;
 
@@ -108,9 +109,10 @@ fc_options fc_default_options(void);
 fc_detector* fc_detector_create(void);
 void fc_detector_destroy(fc_detector* detector);
 
-/* Writes at most `capacity` keypoints to `out` in raster order. FC_OK: all of them were
- * written; FC_TRUNCATED: the first `capacity` were (their output is valid, and `found` is the
- * total, so out = NULL with capacity 0 counts); any other status: nothing was written.
+/* Writes at most `capacity` keypoints to `out` in raster order; `out` must not overlap the
+ * image (FC_INVALID_ARGUMENT). FC_OK: all of them were written; FC_TRUNCATED: the first
+ * `capacity` were (their output is valid, and `found` is the total, so out = NULL with
+ * capacity 0 counts); any other status: nothing was written.
  * `result` may be NULL; the status is also returned. result->message is never NULL. */
 fc_status fc_detect(fc_detector* detector, const fc_image* image, const fc_options* options,
                     fc_keypoint* out, size_t capacity, fc_result* result);

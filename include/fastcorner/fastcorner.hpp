@@ -61,7 +61,8 @@ enum class Status : int {
   unknown_kernel,       // no kernel has this name
   kernel_unavailable,   // the kernel exists but is not compiled in or not supported here
   out_of_memory,
-  invalid_argument,     // e.g. a null output pointer with a non-zero capacity
+  invalid_argument,     // a null output pointer with a non-zero capacity, an output buffer
+                        // that overlaps the image, a row range outside it
 };
 
 // A short, stable, human-readable description of a status.
@@ -95,8 +96,8 @@ class Detector {
   Detector(Detector&& other) noexcept;
   Detector& operator=(Detector&& other) noexcept;
 
-  // Writes at most `capacity` keypoints, in raster order, to `out`. On any error
-  // nothing is written.
+  // Writes at most `capacity` keypoints, in raster order, to `out`, which must not overlap
+  // the image (invalid_argument). On any error nothing is written.
   Result detect(const ImageView& image, const Options& options, Keypoint* out,
                 std::size_t capacity) noexcept;
   // Convenience: all keypoints into `out` (replaced). On any error, out_of_memory included,

@@ -164,11 +164,13 @@ Status run_rows(Workspace& ws, const KernelEntry& kernel, const ImageView& image
   // The default rule runs only where the marks say a row's 64-pixel steps hold a strength
   // (dispatch/kernels.hpp): the SIMD kernels mark them as they store; for scalar, tree and
   // reference the rule's `mark` scans the strip. A row's marks have a word more than its
-  // steps need, which the kernels may OR 0 into.
+  // steps need, which the kernels may OR 0 into. The marks (19 words per 4096 pixels of
+  // width) and the survivors' buffer are reserved whatever the rule, so that a detector
+  // warmed up under another rule allocates nothing when a frame asks for the default one.
   const bool default_rule = options.nms == Nms::strict && options.score == Score::threshold;
   const int steps = static_cast<int>(map_stride / 64);
   const std::ptrdiff_t mark_stride = steps / 64 + 1;
-  const std::size_t mark_words = default_rule ? static_cast<std::size_t>(kMapRows * mark_stride) : 0;
+  const std::size_t mark_words = static_cast<std::size_t>(kMapRows * mark_stride);
   // The SAD rows likewise have 16 zero scores before and after them: NMS reads one score
   // left of x = 0 and up to 9 past the row's last word.
   constexpr std::ptrdiff_t kSadPad = 16;
@@ -380,11 +382,42 @@ Result no_workspace() {
   r.message = "the detector could not allocate its workspace";
   return r;
 }
+
+// Whether the caller's buffer [out, out + capacity) shares a byte with the image's rows
+// (their span, from the first pixel to the last). Keypoints written there would land in
+// rows not yet classified and change the corners found. An image validation refuses (null,
+// sizes, a span that does not fit the address space) is left to it, so that its error is
+// the one reported.
+bool output_overlaps_image(const ImageView& image, const Keypoint* out, std::size_t capacity) noexcept {
+  if (out == nullptr || capacity == 0 || image.width <= 0 || image.height <= 0 ||
+      detail::validate_image(image).status != Status::ok)
+    return false;
+  const std::uintptr_t first = reinterpret_cast<std::uintptr_t>(image.data);
+  const std::uintptr_t rows = static_cast<std::uintptr_t>(image.height) - 1;
+  const std::uintptr_t stride = static_cast<std::uintptr_t>(image.stride);
+  const std::uintptr_t width = static_cast<std::uintptr_t>(image.width);
+  if (first > UINTPTR_MAX - width || (rows != 0 && stride > (UINTPTR_MAX - first - width) / rows))
+    return false;
+  const std::uintptr_t end = first + rows * stride + width;
+  const std::uintptr_t out_first = reinterpret_cast<std::uintptr_t>(out);
+  const std::uintptr_t room = UINTPTR_MAX - out_first;
+  const std::uintptr_t out_end =
+      capacity > room / sizeof(Keypoint) ? UINTPTR_MAX : out_first + capacity * sizeof(Keypoint);
+  return out_first < end && first < out_end;
+}
+
+Result overlapping_output() {
+  Result r;
+  r.status = Status::invalid_argument;
+  r.message = "the output buffer overlaps the image";
+  return r;
+}
 }  // namespace
 
 Result Detector::detect(const ImageView& image, const Options& options, Keypoint* out,
                         std::size_t capacity) noexcept {
   if (impl_ == nullptr) return no_workspace();
+  if (output_overlaps_image(image, out, capacity)) return overlapping_output();
   const int threads = detail::plan_participants(image, options);
   if (threads > 1 && detail::parallel_state(*impl_) != nullptr) {
     // A threaded frame needs more memory than one thread's (its bands' lists, the helpers'
@@ -415,6 +448,7 @@ Result Detector::detect(const ImageView& image, const Options& options,
 Result Detector::detect_rows(const ImageView& image, const Options& options, int y_begin,
                              int y_end, Keypoint* out, std::size_t capacity) noexcept {
   if (impl_ == nullptr) return no_workspace();
+  if (output_overlaps_image(image, out, capacity)) return overlapping_output();
   return detail::detect_into(impl_->workspace, image, options, y_begin, y_end, out, capacity);
 }
 

@@ -184,6 +184,9 @@ Result detect_parallel(ParallelState& state, Workspace& caller_workspace,
   // optimisation: the next frame's lists grow as they need).
   state.most_stored = std::max(state.most_stored, stored);
   for (int p = 0; p < participants; ++p) reserve(state.thread_points[p], state.most_stored);
+  // A frame too small to share goes to the vector through the caller's staged list (the
+  // one-thread path): room there too, so that it allocates nothing after a larger frame.
+  if (out_vector != nullptr) reserve(caller_workspace.staged, state.most_stored);
   auto band_points = [&](int b) {
     return state.thread_points[state.band_thread[b]].data() + state.band_begin[b];
   };
