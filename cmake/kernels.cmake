@@ -62,7 +62,12 @@ endfunction()
 
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64|i.86)$")
   set(FASTCORNER_X86 ON)
-elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|armv7.*|arm)$")
+elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|arm.*)$")
   set(FASTCORNER_ARM ON)
+  # A64 or A32 from the compiler, not the processor name: a 32-bit armhf userland on a
+  # 64-bit kernel reports aarch64 (uname -m), a linux32 personality armv8l.
+  if(CMAKE_SIZEOF_VOID_P EQUAL 8)
+    set(FASTCORNER_ARM64 ON)
+  endif()
 endif()
 set(FASTCORNER_KERNEL_NAMES "" CACHE INTERNAL "")

@@ -61,7 +61,7 @@ run=("$qemu" -L "/usr/$triple" "$board/fastcorner_bench" --images="$run_images")
 list=$("${run[@]}" --benchmark_list_tests --benchmark_filter='^matrix/[^/]+/9_16/nms/')
 kernels=$(sed -n 's|^matrix/\([^/]*\)/.*|\1|p' <<<"$list" | sort -u | tr '\n' ' ')
 echo "cross-bench.sh: kernels in the harness under $qemu: $kernels"
-if ! grep -qw neon <<<"$kernels"; then
+if ! grep -qE "(^| )neon( |$)" <<<"$kernels"; then
   echo "cross-bench.sh: the neon kernel is missing from the harness" >&2
   exit 1
 fi

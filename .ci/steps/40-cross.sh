@@ -39,19 +39,26 @@ full_neon() {
   echo "== 40-cross: neon vs reference, 10,000 images per pattern on $2 (two shards): passed"
 }
 
-# Highway builds its NEON target with features the dispatcher does not check (+crypto on
-# aarch64, +neon-vfpv4 on armv7, where it checks NEON alone), so none of their instructions
-# may appear in that object: a NEON CPU without them would fault (none do, twenty-fifth
-# session; a later Highway could emit them).
-neon_only() {  # OBJDUMP OBJECT PATTERN
-  local found
-  if [ ! -f "$2" ]; then echo "== 40-cross: $2 not built (no Highway here): nothing to check"; return; fi
-  found=$("$1" -d "$2" | awk -F'\t' '{print $3}' | grep -Ec "$3" || true)
-  [ "$found" -eq 0 ] ||
-    { echo "40-cross: $2 has $found instructions beyond NEON ('$3')" >&2; exit 1; }
-  echo "== 40-cross: $2 has no instruction beyond NEON"
+# The dispatcher checks NEON alone (HWCAP_NEON on armv7, nothing on aarch64), so no NEON
+# kernel's object may hold an instruction of a feature beyond it: a NEON CPU without it
+# (a Cortex-A8 or A9 has no VFPv4 fused multiply-add, many cores no crypto) would fault.
+# Highway builds its NEON target with +crypto on aarch64 and +neon-vfpv4 on armv7 (none of
+# those instructions appeared, twenty-fifth session; a later Highway could emit them), and
+# a compiler could put a vfma in the other two. qemu's default CPUs have all of it, so the
+# runs below would not notice.
+neon_only() {  # OBJDUMP BUILD PATTERN
+  local found object
+  for object in "${neon_objects[@]}"; do
+    if [ ! -f "$2/$object" ]; then echo "== 40-cross: $object not built here: nothing to check"; continue; fi
+    found=$("$1" -d "$2/$object" | awk -F'\t' '{print $3}' | grep -Ec "$3" || true)
+    [ "$found" -eq 0 ] ||
+      { echo "40-cross: $2/$object has $found instructions beyond NEON ('$3')" >&2; exit 1; }
+    echo "== 40-cross: $2/$object has no instruction beyond NEON"
+  done
 }
-hwy_neon_object=src/hwy/CMakeFiles/fastcorner_kernel_hwy_neon.dir/kernel_sources/hwy_neon_classify_hwy.cpp.o
+neon_objects=(src/neon/CMakeFiles/fastcorner_kernel_neon.dir/kernel_sources/neon_classify_neon.cpp.o
+              src/xsimd/CMakeFiles/fastcorner_kernel_xsimd_neon.dir/kernel_sources/xsimd_neon_classify_neon.cpp.o
+              src/hwy/CMakeFiles/fastcorner_kernel_hwy_neon.dir/kernel_sources/hwy_neon_classify_hwy.cpp.o)
 
 # The suite's cases of the x86 kernels (600 of 1,100: every kernel-parameterised test, for
 # each of the ten) are left out of the ARM runs: they are not compiled there and would only
@@ -63,7 +70,7 @@ x86_cases='/(sse2|avx2|avx512|avx512_vbmi2|xsimd_sse2|xsimd_avx2|xsimd_avx512|hw
 left_out="$x86_cases|MatchesReferenceOnRandomImages/neon([^_a-z0-9]|\$)"
 CROSS_CTEST_ARGS="-E $left_out" scripts/cross-test.sh aarch64 build-cross-aarch64
 full_neon qemu-aarch64 aarch64-linux-gnu build-cross-aarch64
-neon_only aarch64-linux-gnu-objdump "build-cross-aarch64/$hwy_neon_object" \
+neon_only aarch64-linux-gnu-objdump build-cross-aarch64 \
   '^(aes|pmull|sha[0-9]|eor3|bcax|rax1|xar|sm3|sm4)'
 echo "== 40-cross: aarch64 done ($(( $(date +%s) - start )) s)"
 # armv7: the whole suite too, but for the x86 kernels' cases and most of those of reference
@@ -74,7 +81,7 @@ echo "== 40-cross: aarch64 done ($(( $(date +%s) - start )) s)"
 plain_cases='^(Kernels/(OpenCvGolden|OutputTest|NmsTest|SegmentTest|ScoreTest|ValidationTest)|AllKernels/(KernelEquivalence|Threads))\.[A-Za-z]+/(reference|tree)([^_a-z0-9]|$)'
 CROSS_CTEST_ARGS="-E $left_out|$plain_cases" scripts/cross-test.sh armv7 build-cross-armv7
 full_neon qemu-arm arm-linux-gnueabihf build-cross-armv7
-neon_only arm-linux-gnueabihf-objdump "build-cross-armv7/$hwy_neon_object" '^(vfm[as]|aes|sha[0-9]|vmull\.p64)'
+neon_only arm-linux-gnueabihf-objdump build-cross-armv7 '^(vfm[as]|vfnm[as]|vcvt[a-z]*\.f16|vcvt[a-z]*\.f32\.f16|aes|sha[0-9]|vmull\.p64)'
 echo "== 40-cross: armv7 done ($(( $(date +%s) - start )) s)"
 # On the CPU without NEON the kernels that must run are scalar, tree and reference; the NEON
 # ones must be skipped as unsupported, and dispatch must fall back. The rest of the suite,

@@ -1,8 +1,9 @@
 # Cross build for 32-bit ARMv7 Linux, hard-float (Debian armhf), with g++-arm-linux-gnueabihf.
 #
 # The whole library is built for the armhf baseline (ARMv7-A, VFPv3-D16, no NEON), so it
-# runs on any armhf CPU; only src/neon adds -mfpu=neon, and the dispatcher runs that kernel
-# only where getauxval(AT_HWCAP) reports NEON. ctest runs the binaries through qemu-arm,
+# runs on any armhf CPU; only the NEON kernels' own files (src/neon, and xsimd-neon's and
+# hwy-neon's) add -mfpu=neon, and the dispatcher runs them only where getauxval(AT_HWCAP)
+# reports NEON. ctest runs the binaries through qemu-arm,
 # whose default CPU has NEON.
 #   cmake -S . -B build-armv7 -DCMAKE_TOOLCHAIN_FILE=cmake/toolchains/arm-linux-gnueabihf.cmake
 set(CMAKE_SYSTEM_NAME Linux)

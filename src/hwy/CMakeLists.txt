@@ -46,7 +46,7 @@ if(FASTCORNER_X86)
   fastcorner_add_hwy_kernel(hwy_avx3 HWY_AVX3 -mavx512f -mavx512vl -mavx512dq -mavx512bw)
   set(hwy_kernels hwy_sse4 hwy_avx2 hwy_avx3)
 elseif(FASTCORNER_ARM)
-  if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64)$")
+  if(FASTCORNER_ARM64)
     fastcorner_add_hwy_kernel(hwy_neon HWY_NEON)
   else()
     fastcorner_add_hwy_kernel(hwy_neon HWY_NEON -mfpu=neon)  # ARMv7: this file only

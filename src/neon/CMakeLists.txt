@@ -6,7 +6,7 @@ if(NOT FASTCORNER_ARM OR NOT FASTCORNER_WITH_NEON)
   return()
 endif()
 
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64)$")
+if(FASTCORNER_ARM64)
   set(neon_flags "")
 else()
   set(neon_flags -mfpu=neon)
