@@ -46,11 +46,22 @@ full_neon() {
 # those instructions appeared, twenty-fifth session; a later Highway could emit them), and
 # a compiler could put a vfma in the other two. qemu's default CPUs have all of it, so the
 # runs below would not notice.
+# A deny-list of the instructions of the features beyond NEON (ARMv8.1 to 8.6, crypto, SVE;
+# on armv7 VFPv4 and the ARMv8 AArch32 additions): an object of a compiled-in kernel that
+# is missing fails the check too.
 neon_only() {  # OBJDUMP BUILD PATTERN
-  local found object
+  local found object kernel listing
   for object in "${neon_objects[@]}"; do
-    if [ ! -f "$2/$object" ]; then echo "== 40-cross: $object not built here: nothing to check"; continue; fi
-    found=$("$1" -d "$2/$object" | awk -F'\t' '{print $3}' | grep -Ec "$3" || true)
+    kernel=${object#src/*/CMakeFiles/fastcorner_kernel_}; kernel=${kernel%%.dir/*}
+    if [ ! -f "$2/$object" ]; then
+      if grep -Eq "^FASTCORNER_KERNEL_NAMES:INTERNAL=.* $kernel( |\$)" "$2/CMakeCache.txt"; then
+        echo "40-cross: $kernel is compiled in but $2/$object is missing" >&2; exit 1
+      fi
+      echo "== 40-cross: $kernel not compiled in here: nothing to check"; continue
+    fi
+    listing=$("$1" -d "$2/$object")  # an objdump failure stops the step (set -e)
+    # mnemonic and operands, one space between: "udot v0.4s, v1.16b, v2.16b"
+    found=$(awk -F'\t' 'NF >= 3 {print $3 " " $4}' <<<"$listing" | { grep -Ec "$3" || [ $? -eq 1 ]; })
     [ "$found" -eq 0 ] ||
       { echo "40-cross: $2/$object has $found instructions beyond NEON ('$3')" >&2; exit 1; }
     echo "== 40-cross: $2/$object has no instruction beyond NEON"
@@ -59,6 +70,8 @@ neon_only() {  # OBJDUMP BUILD PATTERN
 neon_objects=(src/neon/CMakeFiles/fastcorner_kernel_neon.dir/kernel_sources/neon_classify_neon.cpp.o
               src/xsimd/CMakeFiles/fastcorner_kernel_xsimd_neon.dir/kernel_sources/xsimd_neon_classify_neon.cpp.o
               src/hwy/CMakeFiles/fastcorner_kernel_hwy_neon.dir/kernel_sources/hwy_neon_classify_hwy.cpp.o)
+a64_beyond_neon='^(aes[de]|aesi?mc|pmull2?|sha[0-9][a-z0-9]*|eor3|bcax|rax1|xar|sm3[a-z0-9]+|sm4[a-z]*|[su]dot|usdot|sudot|sqrdml[as]h|fml[as]l2?|[su]mmla|usmmla|bf(dot|mmla|mlal[bt]|cvtn?2?)|fcmla|fcadd|frint(32|64)[xz]|ld[1-4][bhwdq]|st[1-4][bhwdq])( |$)| z[0-9]+\.| p[0-9]+[/.]'
+a32_beyond_neon='^(vfm[as]|vfnm[as]|vrint[anpmxzr]|vmaxnm|vminnm|vsel(eq|ge|gt|vs)|v[su]dot|vqrdml[as]h|crc32c?[bhw]|aes(e|d|mc|imc)|sha[0-9][a-z0-9]*|vcvt[anpm]|vcvtb|vcvtt)(\.[^ ]*)?( |$)|^vcvt\.(f16\.f32|f32\.f16) |^vmull\.p64 '
 
 # The suite's cases of the x86 kernels (600 of 1,100: every kernel-parameterised test, for
 # each of the ten) are left out of the ARM runs: they are not compiled there and would only
@@ -70,8 +83,7 @@ x86_cases='/(sse2|avx2|avx512|avx512_vbmi2|xsimd_sse2|xsimd_avx2|xsimd_avx512|hw
 left_out="$x86_cases|MatchesReferenceOnRandomImages/neon([^_a-z0-9]|\$)"
 CROSS_CTEST_ARGS="-E $left_out" scripts/cross-test.sh aarch64 build-cross-aarch64
 full_neon qemu-aarch64 aarch64-linux-gnu build-cross-aarch64
-neon_only aarch64-linux-gnu-objdump build-cross-aarch64 \
-  '^(aes|pmull|sha[0-9]|eor3|bcax|rax1|xar|sm3|sm4)'
+neon_only aarch64-linux-gnu-objdump build-cross-aarch64 "$a64_beyond_neon"
 echo "== 40-cross: aarch64 done ($(( $(date +%s) - start )) s)"
 # armv7: the whole suite too, but for the x86 kernels' cases and most of those of reference
 # and tree, the two plain C++ kernels no product runs (about 145 of the suite's 480 CPU-seconds
@@ -81,7 +93,7 @@ echo "== 40-cross: aarch64 done ($(( $(date +%s) - start )) s)"
 plain_cases='^(Kernels/(OpenCvGolden|OutputTest|NmsTest|SegmentTest|ScoreTest|ValidationTest)|AllKernels/(KernelEquivalence|Threads))\.[A-Za-z]+/(reference|tree)([^_a-z0-9]|$)'
 CROSS_CTEST_ARGS="-E $left_out|$plain_cases" scripts/cross-test.sh armv7 build-cross-armv7
 full_neon qemu-arm arm-linux-gnueabihf build-cross-armv7
-neon_only arm-linux-gnueabihf-objdump build-cross-armv7 '^(vfm[as]|vfnm[as]|vcvt[a-z]*\.f16|vcvt[a-z]*\.f32\.f16|aes|sha[0-9]|vmull\.p64)'
+neon_only arm-linux-gnueabihf-objdump build-cross-armv7 "$a32_beyond_neon"
 echo "== 40-cross: armv7 done ($(( $(date +%s) - start )) s)"
 # On the CPU without NEON the kernels that must run are scalar, tree and reference; the NEON
 # ones must be skipped as unsupported, and dispatch must fall back. The rest of the suite,
