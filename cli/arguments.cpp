@@ -150,10 +150,11 @@ bool parse_detect(int argc, char** argv, int first, DetectArguments& d, std::str
       if (!parse_choice<OutputFormat>(value, format_name, 2, d.format))
         return bad_value(flag, value, "csv or json", error);
     } else if (flag == "--output") {
-      if (value.empty()) return bad_value(flag, value, "a file name", error);
-      d.output_path = value;
+      if (value.empty()) return bad_value(flag, value, "a file name, or - for stdout", error);
+      d.output_path = value == "-" ? "" : value;  // "-": stdout, as without the option
     } else if (flag == "--overlay") {
-      if (value.empty()) return bad_value(flag, value, "a .png file name", error);
+      // (not "-": stdout is the keypoints' place, and a PNG there would mix with them)
+      if (value.empty() || value == "-") return bad_value(flag, value, "a .png file name", error);
       d.overlay_path = value;
     } else if (flag == "--repeat") {
       if (!parse_int(value, 1, 1000000, d.repeat))
@@ -218,7 +219,7 @@ const char* help_text() {
          "  --kernel NAME                                 auto (default) or a name from `kernels`\n"
          "  --threads N                                   1 (default); 0 = one per core\n"
          "  --format csv|json                             keypoints as CSV (x,y,score) or JSON\n"
-         "  --output FILE                                 write the keypoints to FILE, not stdout\n"
+         "  --output FILE                                 write the keypoints to FILE, not stdout (- is stdout)\n"
          "  --overlay OUT.png                             draw the keypoints on the image\n"
          "  --repeat N                                    detect N times, report the median time\n"
          "  --quiet                                       no summary line on stderr\n"

@@ -33,8 +33,7 @@ function(fastcorner_add_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE fastcorner_test_support)
   target_compile_definitions(${name} PRIVATE FASTCORNER_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 endfunction()
 
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)

@@ -13,7 +13,6 @@ set_target_properties(test_c_api PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
 target_compile_options(test_c_api PRIVATE -Wall -Wextra -pedantic)
 target_link_libraries(test_c_api PRIVATE fastcorner)
 add_test(NAME c_api COMMAND test_c_api)
-set_tests_properties(c_api PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 # The same program with the enums only as wide as their values need (-fshort-enums, the
 # default of some embedded toolchains): the structs must keep the library's layout.
 add_executable(test_c_api_short_enums ${CMAKE_CURRENT_SOURCE_DIR}/test_c_api.c)
@@ -22,11 +21,10 @@ set_target_properties(test_c_api_short_enums PROPERTIES C_STANDARD 99 C_STANDARD
 target_compile_options(test_c_api_short_enums PRIVATE -Wall -Wextra -pedantic -fshort-enums)
 target_link_libraries(test_c_api_short_enums PRIVATE fastcorner)
 add_test(NAME c_api_short_enums COMMAND test_c_api_short_enums)
-set_tests_properties(c_api_short_enums PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 # The C view of a FASTCORNER_KERNEL that is not honoured (fc_get_dispatch_info).
 add_test(NAME c_api.unknown_kernel COMMAND test_c_api)
 set_tests_properties(c_api.unknown_kernel PROPERTIES
-  ENVIRONMENT "FASTCORNER_KERNEL=no-such-kernel;ASAN_OPTIONS=detect_leaks=0")
+  ENVIRONMENT "FASTCORNER_KERNEL=no-such-kernel")
 
 # ---- FASTCORNER_KERNEL, one process per value ---------------------------------------------
 # Every name in the registry (read from dispatch/registry.cpp, so new kernels are covered
@@ -45,16 +43,16 @@ if(TARGET test_forcing)
   foreach(name IN LISTS forced_names ITEMS bogus-kernel auto)
     add_test(NAME forcing.${name} COMMAND test_forcing --gtest_filter=ForcedByEnvironment.*)
     set_tests_properties(forcing.${name} PROPERTIES
-      ENVIRONMENT "FASTCORNER_KERNEL=${name};ASAN_OPTIONS=detect_leaks=0")
+      ENVIRONMENT "FASTCORNER_KERNEL=${name}")
   endforeach()
   add_test(NAME forcing.empty COMMAND test_forcing --gtest_filter=ForcedByEnvironment.*)
   set_tests_properties(forcing.empty PROPERTIES
-    ENVIRONMENT "FASTCORNER_KERNEL=;ASAN_OPTIONS=detect_leaks=0")
+    ENVIRONMENT "FASTCORNER_KERNEL=")
   # A value longer than the dispatcher's copy of it (63 bytes): reported cut, names no kernel.
   string(REPEAT "avx2" 25 long_value)
   add_test(NAME forcing.long_value COMMAND test_forcing --gtest_filter=ForcedByEnvironment.*)
   set_tests_properties(forcing.long_value PROPERTIES
-    ENVIRONMENT "FASTCORNER_KERNEL=${long_value};ASAN_OPTIONS=detect_leaks=0")
+    ENVIRONMENT "FASTCORNER_KERNEL=${long_value}")
 endif()
 
 # ---- OpenCV golden files -----------------------------------------------------------------

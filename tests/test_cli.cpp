@@ -349,6 +349,21 @@ TEST_F(Cli, UsageErrors) {
   expect_usage_error({"detect", "--", ""}, "empty IMAGE argument");
 }
 
+// `--output -` is stdout, as without the option (it wrote a file named `-` in the working
+// directory); `--overlay -` is refused, since a PNG on stdout would mix with the keypoints.
+TEST_F(Cli, OutputDashIsStdout) {
+  std::remove("-");
+  const Outcome plain = run({"detect", kPhoto, "--quiet"});
+  const Outcome dash = run({"detect", kPhoto, "--quiet", "--output", "-"});
+  ASSERT_EQ(plain.status, 0);
+  EXPECT_EQ(dash.status, 0) << dash.err;
+  EXPECT_EQ(dash.out, plain.out);
+  EXPECT_EQ(dash.out.compare(0, 10, "x,y,score\n"), 0);
+  EXPECT_NE(access("-", F_OK), 0) << "a file named - was written";
+  std::remove("-");
+  expect_usage_error({"detect", kPhoto, "--overlay", "-"}, "invalid value '-' for --overlay");
+}
+
 // -h after an option that takes a value is that value (a kernel named -h), not a call for help.
 TEST_F(Cli, HelpIsNotAnOptionsValue) {
   expect_failure(run({"detect", kPhoto, "--kernel", "-h"}), 1, kPhoto, "kernel '-h'");
