@@ -15,6 +15,10 @@ option(FASTCORNER_BUILD_BENCH "Build the Google Benchmark harness (if found)" ON
 option(FASTCORNER_BUILD_TOOLS "Build the developer tools in tools/" ON)
 option(FASTCORNER_NO_EXCEPTIONS "Build the core library with -fno-exceptions" ON)
 option(FASTCORNER_SANITIZE "Build everything with AddressSanitizer and UBSan" OFF)
+# A kernel whose compile probe fails is left out with a warning, and its tests skip: a build
+# that must have some (CI on a known machine) names them here and fails to configure without.
+set(FASTCORNER_EXPECT_KERNELS "" CACHE STRING
+    "Kernels that must be compiled in, e.g. \"sse2;avx2;avx512\" (configure fails otherwise)")
 
 if(FASTCORNER_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
@@ -78,6 +82,13 @@ if(Threads_FOUND)
 endif()
 
 message(STATUS "fastcorner kernels compiled in: ${FASTCORNER_KERNEL_NAMES}")
+string(REPLACE " " ";" fastcorner_compiled "${FASTCORNER_KERNEL_NAMES}")
+foreach(kernel IN LISTS FASTCORNER_EXPECT_KERNELS)
+  if(NOT kernel IN_LIST fastcorner_compiled)
+    message(FATAL_ERROR "fastcorner: the ${kernel} kernel is expected (FASTCORNER_EXPECT_KERNELS) "
+                        "but not compiled in; see the warnings above")
+  endif()
+endforeach()
 
 if(FASTCORNER_BUILD_CLI)
   add_subdirectory(cli)

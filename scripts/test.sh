@@ -1,11 +1,15 @@
 #!/usr/bin/env bash
 # test.sh: installs what is missing, builds fastcorner and runs its whole test suite.
 # Usage: scripts/test.sh [BUILD_DIR] [extra cmake arguments...]
+# Environment: FASTCORNER_EXPECT_KERNELS, kernels that must be compiled in (space-separated,
+# e.g. "sse2 avx2 avx512"): configure fails when one is left out, instead of its tests
+# skipping (CI sets it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
 shift || true
 scripts/install-deps.sh core simd
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+expect=${FASTCORNER_EXPECT_KERNELS:-}
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DFASTCORNER_EXPECT_KERNELS="${expect// /;}" "$@" >/dev/null
 cmake --build "$build" -j"$(nproc)"
 ctest --test-dir "$build" --output-on-failure -j"$(nproc)"

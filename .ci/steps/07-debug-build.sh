@@ -7,16 +7,21 @@ cd "$(dirname "$0")/../.."
 cmake -S . -B build-debug -DCMAKE_BUILD_TYPE=Debug -DFASTCORNER_BUILD_TESTS=OFF \
   -DFASTCORNER_BUILD_BENCH=OFF -DFASTCORNER_BUILD_TOOLS=OFF >/dev/null
 cmake --build build-debug -j"$(nproc)" >/dev/null
-# The xsimd AVX-512 kernel where this build and CPU have it (its failure must fail the step),
-# else the dispatcher's choice.
-kernels=$(build-debug/cli/fastcorner kernels)
-if grep -qE '^xsimd-avx512 +yes +yes' <<<"$kernels"; then
-  build-debug/cli/fastcorner detect data/graf1.png --kernel xsimd-avx512 --output /dev/null
-else
-  echo "07-debug-build: xsimd-avx512 not compiled in or not supported here: the default kernel instead"
-  build-debug/cli/fastcorner detect data/graf1.png --output /dev/null
-fi
-echo "07-debug-build: the Debug configuration builds and detects"
+# Every kernel this build and CPU run, unoptimised and with its assertions on (no other
+# step builds without NDEBUG), must give the reference kernel's keypoints on a photograph,
+# under the default options and with SAD scores and the asymmetric rule.
+kernels=$(build-debug/cli/fastcorner kernels | awk '$2 == "yes" && $3 == "yes" {print $1}')
+for opts in "" "--score sad --nms asymmetric --pattern 12_16"; do
+  # shellcheck disable=SC2086
+  want=$(build-debug/cli/fastcorner detect data/box_in_scene.png --kernel reference --quiet $opts)
+  for k in $kernels; do
+    # shellcheck disable=SC2086
+    got=$(build-debug/cli/fastcorner detect data/box_in_scene.png --kernel "$k" --quiet $opts)
+    [ "$got" = "$want" ] ||
+      { echo "07-debug-build: $k differs from reference in the Debug build (options: ${opts:-default})" >&2; exit 1; }
+  done
+done
+echo "07-debug-build: the Debug configuration builds, and its $(wc -w <<<"$kernels") kernels equal reference on a photograph"
 # Its library passes the disassembly check too (an unoptimised build keeps xsimd's AVX
 # conversions as functions of their own, which the check once refused).
 scripts/check-disasm.sh build-debug/libfastcorner.a

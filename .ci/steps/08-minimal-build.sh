@@ -9,9 +9,12 @@ cmake -S . -B build-minimal -DCMAKE_BUILD_TYPE=Release -DFASTCORNER_WITH_AVX512=
   -DFASTCORNER_WITH_AVX512_VBMI2=OFF -DFASTCORNER_WITH_XSIMD=OFF -DFASTCORNER_WITH_HWY=OFF \
   -DFASTCORNER_BUILD_BENCH=OFF -DFASTCORNER_BUILD_TOOLS=OFF >/dev/null
 cmake --build build-minimal -j"$(nproc)" >/dev/null
-build-minimal/cli/fastcorner kernels
-build-minimal/cli/fastcorner kernels | grep -Eq '^avx512 +no +' ||
-  { echo "08-minimal-build: avx512 is listed as compiled in" >&2; exit 1; }
+kernels=$(build-minimal/cli/fastcorner kernels)
+echo "$kernels"
+for k in avx512 avx512-vbmi2 xsimd-sse2 xsimd-avx2 xsimd-avx512 hwy-sse4 hwy-avx2 hwy-avx3 hwy; do
+  grep -Eq "^$k +no +" <<<"$kernels" ||
+    { echo "08-minimal-build: $k is not listed as left out" >&2; exit 1; }
+done
 FASTCORNER_TEST_SCALE=${FASTCORNER_TEST_SCALE:-0.1} \
   ctest --test-dir build-minimal --output-on-failure -j"$(nproc)"
 echo "08-minimal-build: a build without the optional kernels builds, tests and reports them"

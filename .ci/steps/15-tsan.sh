@@ -15,6 +15,25 @@ cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS=-fs
   -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread -DFASTCORNER_BUILD_BENCH=OFF \
   -DFASTCORNER_BUILD_TOOLS=OFF >/dev/null
 cmake --build build-tsan -j"$(nproc)" --target test_threads
-TSAN_OPTIONS=halt_on_error=1 FASTCORNER_TEST_SCALE=${FASTCORNER_TEST_SCALE:-0.1} \
-  build-tsan/tests/test_threads --gtest_brief=1 \
-  --gtest_filter='*/scalar:*/avx2:*/avx512:*/avx512_vbmi2:GuidedBands.*:ThreadedFrames.*'
+filter='*/scalar:*/avx2:*/avx512:*/avx512_vbmi2:GuidedBands.*:ThreadedFrames.*'
+# What the filter selects must hold each of the four kernels and the pool's tests (a renamed
+# test or kernel would otherwise leave a run of three tests that passes), and every selected
+# test must run: a skip is allowed only for an AVX-512 kernel this CPU lacks.
+listed=$(build-tsan/tests/test_threads --gtest_list_tests --gtest_filter="$filter")
+for part in '/scalar' '/avx2' '/avx512$' '/avx512_vbmi2' '^ThreadedFrames\.' '^GuidedBands\.'; do
+  # a suite line ("AllKernels/Threads.") then its cases ("  Name/avx2  # GetParam() = ..."),
+  # rebuilt into full names
+  awk '/^[^ ]/ {suite = $1} /^  / {print suite $1}' <<<"$listed" | grep -Eq -- "$part" ||
+    { echo "15-tsan: the filter selects no test for '$part'" >&2; exit 1; }
+done
+expected=$(grep -c '^  ' <<<"$listed")
+out=$(TSAN_OPTIONS=halt_on_error=1 FASTCORNER_TEST_SCALE=${FASTCORNER_TEST_SCALE:-0.1} \
+  build-tsan/tests/test_threads --gtest_brief=1 --gtest_filter="$filter" 2>&1) ||
+  { echo "$out"; echo "15-tsan: test_threads failed under ThreadSanitizer" >&2; exit 1; }
+echo "$out" | tail -5
+skipped=$(grep -E '^\[  SKIPPED \] [A-Za-z]' <<<"$out" | grep -Ev '/avx512(_vbmi2)?( |,|$)' || true)
+[ -z "$skipped" ] || { echo "$skipped"; echo "15-tsan: tests skipped that must run" >&2; exit 1; }
+ran=$(sed -n 's/^\[==========\] \([0-9]*\) tests\? from .* ran\..*/\1/p' <<<"$out")
+[ "$ran" = "$expected" ] ||
+  { echo "15-tsan: $expected tests selected, ${ran:-none} ran" >&2; exit 1; }
+echo "15-tsan: $ran tests ran under ThreadSanitizer, no race reported"
