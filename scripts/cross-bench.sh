@@ -15,7 +15,8 @@
 # (default 0.01 s per case); FASTCORNER_CROSS_GBENCH_ROOT (see install-deps.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-target=${1:?usage: scripts/cross-bench.sh aarch64|armv7 [BUILD_DIR]}
+[ $# -ge 1 ] || { echo "usage: scripts/cross-bench.sh aarch64|armv7 [BUILD_DIR]" >&2; exit 2; }
+target=$1
 case "$target" in
   aarch64) toolchain=cmake/toolchains/aarch64-linux-gnu.cmake; triple=aarch64-linux-gnu
            qemu=qemu-aarch64 ;;

@@ -8,11 +8,15 @@
 #                  without NEON (QEMU_CPU=cortex-r5f): the NEON kernels must be reported
 #                  unsupported, dispatch must fall back, and the scalar kernel must pass
 # Environment: JOBS (parallel build and test jobs, default: nproc); CROSS_CTEST_ARGS (extra
-# ctest arguments, e.g. -R to run a subset).
+# ctest arguments, e.g. -R to run a subset); FASTCORNER_TEST_SCALE (default 0.05 here: 500
+# random images per pattern and kernel instead of 10,000, since emulation is ~10x slower;
+# 1 runs the full counts, over an hour on armv7).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-target=${1:?usage: scripts/cross-test.sh aarch64|armv7|armv7-noneon [BUILD_DIR] [cmake args...]}
+[ $# -ge 1 ] || { echo "usage: scripts/cross-test.sh aarch64|armv7|armv7-noneon [BUILD_DIR] [cmake args...]" >&2; exit 2; }
+target=$1
 shift
+export FASTCORNER_TEST_SCALE=${FASTCORNER_TEST_SCALE:-0.05}
 case "$target" in
   aarch64) toolchain=cmake/toolchains/aarch64-linux-gnu.cmake; triple=aarch64-linux-gnu
            qemu=qemu-aarch64; default_dir=build-aarch64 ;;

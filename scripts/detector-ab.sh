@@ -24,7 +24,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ $# -ge 1 ] || { sed -n '2,23p' "$0"; exit 2; }
+case "$1" in -h|--help) sed -n '2,23p' "$0"; exit 0 ;; esac
 rev=$1
+# a revision before anything is built (a mistyped one built the whole library first)
+git rev-parse --verify --quiet "$rev^{commit}" >/dev/null ||
+  { echo "$(basename "$0"): '$rev' is not a revision of this repository" >&2; exit 2; }
 shift
 [ $# -ge 1 ] || set -- avx2
 build=${FASTCORNER_AB_BUILD:-build-ab}

@@ -18,7 +18,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ $# -ge 1 ] || { sed -n '2,17p' "$0"; exit 2; }
+case "$1" in -h|--help) sed -n '2,17p' "$0"; exit 0 ;; esac
 rev=$1
+# a revision before anything is built (a mistyped one built the whole library first)
+git rev-parse --verify --quiet "$rev^{commit}" >/dev/null ||
+  { echo "$(basename "$0"): '$rev' is not a revision of this repository" >&2; exit 2; }
 shift
 [ $# -ge 1 ] || set -- avx2
 git diff --quiet "$rev" -- src/core/kernel.hpp ||
