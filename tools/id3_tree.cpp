@@ -7,8 +7,9 @@
 // segment test by construction. The training samples only choose the questions: the one
 // with the largest information gain over the samples that reach the node. Where the
 // samples cannot choose (none reach the node, or they all have one label although the
-// node is not yet decided), the question is the one that leaves the fewest arcs open,
-// weighted by how the samples (or, without samples, the three answers equally) split.
+// node is not yet decided), the question is the one whose answers decide the most sample
+// weight at once (without samples, the most of the three answers), then the one that
+// leaves the fewest arcs open.
 #include "id3_tree.hpp"
 
 #include <cmath>

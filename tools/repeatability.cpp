@@ -6,9 +6,10 @@
 // Views: graf1 -> graf3 of the Oxford set with its ground truth H1to3p.xml, and each
 // bundled photograph against itself warped by generated homographies (rotation, scale,
 // perspective), blurred, noisy or relit; a quarter turn is the control (grid and circles
-// are invariant under it: FAST must come out near 100 %). A keypoint is useful when its
-// projection into the other view lies inside it (at least kMargin pixels from the border,
-// where a circle fits, and so away from the edge-replicated band of a warped view). For
+// are invariant under it: FAST must come out at 100 %). A keypoint is useful when it and its
+// projection into the other view both lie at least kMargin pixels inside their views (where
+// a circle and its NMS neighbours fit, and so away from the edge-replicated band of a
+// warped view), to within kEdgeTolerance of the margin's line. For
 // each detector the useful keypoints of each view are ranked by score and the top k kept
 // (with the keypoints tied with the k-th: the same as detecting at threshold = k-th score;
 // --exact-k takes exactly k); a kept keypoint is repeated when a kept keypoint of the other
@@ -162,9 +163,12 @@ struct Tally {
   double rate(int i) const { return useful[i] > 0 ? repeated[i] / useful[i] : 0.0; }
 };
 
+// An integer pixel projected by a quarter turn lands 1e-13 or so off an integer: without a
+// tolerance a keypoint on the margin's line counted in one direction and not the other.
+constexpr double kEdgeTolerance = 1e-6;
 bool inside(const Eigen::Vector2d& p, const Gray& img) {
-  return p.x() >= kMargin && p.y() >= kMargin && p.x() <= img.width - 1 - kMargin &&
-         p.y() <= img.height - 1 - kMargin;
+  const double lo = kMargin - kEdgeTolerance;
+  return p.x() >= lo && p.y() >= lo && p.x() <= img.width - 1 - lo && p.y() <= img.height - 1 - lo;
 }
 
 // One direction: keypoints of `from` projected by H into `to`'s frame.
@@ -191,12 +195,15 @@ std::size_t kept_count(const std::vector<Point>& pts, int k) {
   return n;
 }
 
-// The keypoints of `pts` (ranked) whose projection by H falls inside `other`, still ranked.
-std::vector<Point> in_common_part(const std::vector<Point>& pts, const Eigen::Matrix3d& H,
-                                  const Gray& other) {
+// The keypoints of `pts` (ranked) that lie inside their own view `own` and whose projection
+// by H falls inside `other`, still ranked. (A keypoint within the margin of its own border
+// has NMS neighbours there that were never tested, while the other view tests them and may
+// suppress it: the margin applies in both views.)
+std::vector<Point> in_common_part(const std::vector<Point>& pts, const Gray& own,
+                                  const Eigen::Matrix3d& H, const Gray& other) {
   std::vector<Point> out;
   for (const Point& p : pts)
-    if (inside(project(H, p.x, p.y), other)) out.push_back(p);
+    if (inside(Eigen::Vector2d(p.x, p.y), own) && inside(project(H, p.x, p.y), other)) out.push_back(p);
   return out;
 }
 
@@ -204,8 +211,8 @@ std::vector<Point> in_common_part(const std::vector<Point>& pts, const Eigen::Ma
 // showing less of the scene does not spend its k on points the other cannot have.
 Tally evaluate(const DetectorSpec& d, const Gray& a, const Gray& b, const Eigen::Matrix3d& H) {
   const Eigen::Matrix3d Hinv = H.inverse();
-  const std::vector<Point> pa = in_common_part(d.detect(a), H, b);
-  const std::vector<Point> pb = in_common_part(d.detect(b), Hinv, a);
+  const std::vector<Point> pa = in_common_part(d.detect(a), a, H, b);
+  const std::vector<Point> pb = in_common_part(d.detect(b), b, Hinv, a);
   Tally t;
   for (int i = 0; i < kKeepCount; ++i) {
     const std::size_t na = kept_count(pa, kKeep[i]), nb = kept_count(pb, kKeep[i]);
@@ -434,7 +441,7 @@ int main(int argc, char** argv) {
   }
   std::snprintf(buf, sizeof buf,
                 "\n`*`: the detector found fewer than k keypoints per view on average (at t = %d).\n"
-                "%zu view pairs; match radius %.1f px; useful = projection at least %.0f px inside the other view.\n",
+                "%zu view pairs; match radius %.1f px; useful = the keypoint and its projection at least %.0f px inside their views.\n",
                 threshold, scenes.size(), kRadius, kMargin);
   md += buf;
   std::fputs(md.c_str(), stdout);
