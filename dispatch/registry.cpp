@@ -123,8 +123,10 @@ constexpr ClassifyBandFn kHwyNeon = nullptr;
 // Highway's AVX3 target is built with -mavx512f/vl/dq/bw, SSE4 with -msse4.2.
 bool has_hwy_avx3(const CpuFeatures& f) { return has_avx512bw(f) && f.avx512dq && f.avx512vl; }
 
-// "hwy": the best Highway target this CPU runs, as Highway's own dynamic dispatch would
-// choose it, but through fastcorner's CPU detection (no libhwy needed). A call or
+// "hwy": the best compiled-in Highway target this CPU runs, by fastcorner's CPU detection
+// (no libhwy needed). Not always Highway's own choice: stock Highway 1.0.3 also wants BMI2,
+// FMA and F16C for AVX2 and PCLMUL and AES for SSE4, which these objects are built without
+// (src/hwy/CMakeLists.txt), so on a CPU that lacks them this picks the wider target. A call or
 // FASTCORNER_KERNEL naming "hwy" runs that target's entry (concrete_kernel), so the result
 // names it and the frame has its NMS; the entry's own function is the same choice.
 const KernelEntry* best_hwy_entry(const CpuFeatures& f) {

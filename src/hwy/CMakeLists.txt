@@ -33,7 +33,34 @@ set(hwy_common_defines HWY_COMPILE_ONLY_STATIC=1 HWY_DISABLE_PCLMUL_AES=1
 set(hwy_kernels "")
 
 # fastcorner_add_hwy_kernel(<entry namespace> <Highway target> <flags>...)
+# Highway's static target comes from every flag, global ones too, so the flags also switch
+# off the next wider target's instructions (a global -march=native or -march=x86-64-v3
+# raised the SSE4 and AVX2 objects to AVX2 and AVX3, and the AVX3 one to AVX3_DL, which
+# classify_hwy.cpp's static_assert refuses). What is still not the intended target (for
+# example HWY_DISABLED_TARGETS in CMAKE_CXX_FLAGS) leaves the kernel out with a warning.
 function(fastcorner_add_hwy_kernel entry target)
+  cmake_push_check_state(RESET)
+  string(REPLACE ";" " " CMAKE_REQUIRED_FLAGS "${ARGN}")
+  set(CMAKE_REQUIRED_INCLUDES ${hwy_include})
+  set(defines "")
+  foreach(d IN LISTS hwy_common_defines)
+    list(APPEND defines -D${d})
+  endforeach()
+  set(CMAKE_REQUIRED_DEFINITIONS ${defines})
+  # (the cached answer is keyed by the flags, so a change of CMAKE_CXX_FLAGS asks again)
+  string(MD5 key "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${CMAKE_BUILD_TYPE}} ${ARGN}")
+  string(SUBSTRING ${key} 0 8 key)
+  check_cxx_source_compiles("
+    #include <hwy/highway.h>
+    static_assert(HWY_TARGET == ${target}, \"another static target\");
+    int main() { return 0; }" FASTCORNER_HWY_${target}_STATIC_${key})
+  cmake_pop_check_state()
+  if(NOT FASTCORNER_HWY_${target}_STATIC_${key})
+    message(WARNING "fastcorner: the flags ${ARGN} (with CMAKE_CXX_FLAGS) do not give Highway "
+                    "the static target ${target}; the ${entry} kernel is left out")
+    return()
+  endif()
+  set(hwy_kernels ${hwy_kernels} ${entry} PARENT_SCOPE)
   fastcorner_add_kernel(NAME ${entry} FLAGS ${ARGN} SOURCES classify_hwy.cpp
     DEFINES ${hwy_common_defines} FASTCORNER_HWY_ENTRY=${entry}
             FASTCORNER_HWY_EXPECTED_TARGET=${target})
@@ -41,19 +68,20 @@ function(fastcorner_add_hwy_kernel entry target)
 endfunction()
 
 if(FASTCORNER_X86)
-  fastcorner_add_hwy_kernel(hwy_sse4 HWY_SSE4 -msse4.2)
-  fastcorner_add_hwy_kernel(hwy_avx2 HWY_AVX2 -mavx2)
-  fastcorner_add_hwy_kernel(hwy_avx3 HWY_AVX3 -mavx512f -mavx512vl -mavx512dq -mavx512bw)
-  set(hwy_kernels hwy_sse4 hwy_avx2 hwy_avx3)
+  fastcorner_add_hwy_kernel(hwy_sse4 HWY_SSE4 -msse4.2 -mno-avx)
+  fastcorner_add_hwy_kernel(hwy_avx2 HWY_AVX2 -mavx2 -mno-avx512f)
+  # (AVX3_DL needs VNNI, VBMI, VBMI2, VAES, VPCLMULQDQ, VPOPCNTDQ and BITALG: without VBMI
+  # it is out of reach)
+  fastcorner_add_hwy_kernel(hwy_avx3 HWY_AVX3 -mavx512f -mavx512vl -mavx512dq -mavx512bw -mno-avx512vbmi)
 elseif(FASTCORNER_ARM)
   if(FASTCORNER_ARM64)
     fastcorner_add_hwy_kernel(hwy_neon HWY_NEON)
   else()
     fastcorner_add_hwy_kernel(hwy_neon HWY_NEON -mfpu=neon)  # ARMv7: this file only
   endif()
-  set(hwy_kernels hwy_neon)
 else()
   message(STATUS "Highway kernels: off (no Highway target set up for ${CMAKE_SYSTEM_PROCESSOR})")
   return()
 endif()
-message(STATUS "Highway kernels: ${hwy_kernels} (headers from ${FASTCORNER_HWY_INCLUDE_DIR})")
+list(JOIN hwy_kernels " " hwy_kernel_list)
+message(STATUS "Highway kernels: ${hwy_kernel_list} (headers from ${FASTCORNER_HWY_INCLUDE_DIR})")
