@@ -1,10 +1,13 @@
 # The benchmark report's script (scripts/bench_report.py) on made-up results: no GoogleTest
-# and no build needed, only Python 3, which scripts/bench.sh installs.
-find_package(Python3 COMPONENTS Interpreter)
-if(Python3_Interpreter_FOUND)
-  add_test(NAME bench_report COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_bench_report.py)
-else()
-  message(STATUS "Python 3 not found: the bench_report test is not run")
+# and no build needed, only Python 3, which scripts/bench.sh installs. A host script, so not
+# in cross builds (whose tests run under the target's emulator; the native run has it).
+if(NOT CMAKE_CROSSCOMPILING)
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME bench_report COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_bench_report.py)
+  else()
+    message(STATUS "Python 3 not found: the bench_report test is not run")
+  endif()
 endif()
 
 # The GoogleTest suite. Natively it uses Debian's libgtest-dev; when cross-compiling it
