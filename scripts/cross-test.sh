@@ -44,4 +44,5 @@ if [ "$target" = armv7-noneon ]; then
   echo "cross-test.sh: QEMU_CPU=$QEMU_CPU: neon reported unsupported, as it must be"
 fi
 read -ra ctest_extra <<<"${CROSS_CTEST_ARGS:-}"
-ctest --test-dir "$build" --output-on-failure -j"$jobs" "${ctest_extra[@]}"
+# --no-tests=error: a CROSS_CTEST_ARGS filter that matches nothing is a failure, not a pass
+ctest --test-dir "$build" --output-on-failure --no-tests=error -j"$jobs" "${ctest_extra[@]}"
