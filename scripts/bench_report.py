@@ -267,8 +267,8 @@ def bars_table(matrix, baseline, failed_names=()):
         cells.append(down(g) if g else "-")
         lines.append(f"| {k} | " + " | ".join(cells) + " |")
     n_frames = len(all_frames)
-    lines += ["", f"Each cell is over the {n_frames} frames (unless it says that some are left out): the photographs at their own size and "
-              "at 1920x1080; ratios are rounded down."]
+    lines += ["", f"Each cell is over the {n_frames} frames (unless it says that some are left "
+              "out): the photographs at their own size and at 1920x1080; ratios are rounded down."]
     base_cases = [r for r in baseline if frames(r["parts"][3])]
     base = [r["speedup"] for r in base_cases if "speedup" in r]
     if base:
