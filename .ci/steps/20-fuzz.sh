@@ -9,7 +9,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 start=$(date +%s)
-scripts/install-deps.sh core fuzz
+scripts/install-deps.sh core simd fuzz  # simd: the xsimd and Highway kernels are fuzzed too
 tests/fuzz/build.sh build-fuzz
 echo "== 20-fuzz: built in $(( $(date +%s) - start )) s"
 # fuzz NAME SEED_DIR SECONDS REPORT_LINES: runs build-fuzz/NAME from a copy of SEED_DIR

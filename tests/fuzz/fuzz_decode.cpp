@@ -44,6 +44,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   unsigned sum = 0;
   for (std::uint64_t i = 0; i < pixels; ++i) sum += image.data()[i];
   sink = sum;
+  // The image is bounded by the file, not only by kMaxPixels: each format this reader takes
+  // codes every pixel in some bits of the file (PGM 8, PPM 24, BMP >= 1 bit, since its raster
+  // must be in the file; JPEG >= 1 bit per 8x8 block of coded data; PNG >= 1 bit, through
+  // deflate's ratio of at most 1032). Decoding a larger image means reading zeros past the
+  // data, the stb_image behaviour the reader's checks refuse (docs/cli.md), found so far only
+  // when it happened to pass 2 GB (-rss_limit_mb).
+  const bool ppm = size >= 2 && data[0] == 'P' && data[1] == '6';
+  const std::uint64_t per_byte = data[0] == 'P' ? 1 : data[0] == 'B' ? 8 : data[0] == 0xff ? 512 : 8 * 1032;
+  if (pixels * (ppm ? 3 : 1) > per_byte * size) fail("image larger than its file can code");
   // A binary PGM's raster follows its header: the pixels are the input's bytes from there,
   // in order. The header's end is found here independently of the parser (Netpbm: three
   // numbers, each after whitespace and comments, then one whitespace byte).
