@@ -266,25 +266,45 @@ TEST_P(ValidationTest, NullOutputWithCapacity) {
   EXPECT_EQ(count.written, 0u);
 }
 
-// A buffer inside the image would take keypoints into rows not yet classified (a review
-// found other corners, and Status::ok, with the buffer over the image's lower rows): it is
-// refused, and neither the image nor the buffer changes. One byte of overlap at either end
-// counts; a buffer just past the last pixel does not.
+// A buffer over the image's pixels would take keypoints into rows not yet classified (a
+// review found other corners, and Status::ok, with the buffer over the image's lower rows):
+// it is refused, and neither the image nor the buffer changes. One byte of overlap counts,
+// at either end of the image and at either end of a row; a buffer just outside the pixels,
+// or inside the padding between two rows (not the view's, SPEC section 1), does not.
 TEST_P(ValidationTest, OutputOverlappingTheImage) {
-  constexpr int kW = 64, kH = 48;
-  constexpr std::size_t kImageBytes = static_cast<std::size_t>(kW) * kH;
-  alignas(Keypoint) static unsigned char storage[kImageBytes + 64 * sizeof(Keypoint)];
+  // The first pixel 11 bytes into the storage and the last on a Keypoint boundary, so that
+  // an aligned buffer can overlap either by exactly one byte; rows 96 bytes apart, 30 bytes
+  // of padding after each row's 66 pixels.
+  constexpr int kW = 66, kH = 48, kStride = 96;
+  constexpr std::size_t kK = sizeof(Keypoint), kFirst = kK - 1;
+  constexpr std::size_t kLast = kFirst + std::size_t{kH - 1} * kStride + kW - 1;
+  static_assert(kLast % alignof(Keypoint) == 0 && kK % alignof(Keypoint) == 0, "layout");
+  alignas(Keypoint) static unsigned char storage[kLast + 1 + 3 + 64 * kK];
   std::uint32_t seed = 7;
   for (unsigned char& b : storage) b = static_cast<unsigned char>((seed = seed * 1103515245u + 12345u) >> 24);
-  std::vector<unsigned char> before(storage, storage + sizeof storage);
-  const fastcorner::ImageView view{storage + sizeof(Keypoint), kW, kH, kW};  // after one keypoint's room
+  const std::vector<unsigned char> before(storage, storage + sizeof storage);
+  const fastcorner::ImageView view{storage + kFirst, kW, kH, kStride};
+  auto pixels_unchanged = [&] {
+    for (int y = 0; y < kH; ++y) {
+      const std::size_t row = kFirst + std::size_t(y) * kStride;
+      if (!std::equal(before.begin() + row, before.begin() + row + kW, storage + row)) return false;
+    }
+    return true;
+  };
   fastcorner::Detector detector;
+  std::vector<Keypoint> want;
+  ASSERT_TRUE(detector.detect(view, opts(), want).ok());
+  ASSERT_GT(want.size(), 2u);
+  constexpr std::size_t kRow10End = kFirst + 10 * kStride + kW;  // one past row 10's last pixel
+  static_assert(kRow10End % alignof(Keypoint) == 1 && (kFirst + 11 * kStride) % alignof(Keypoint) == 3, "layout");
   struct Case { std::size_t offset, capacity; };
   const Case overlapping[] = {
-      {0, 2},                                   // the buffer's end reaches the first pixel
-      {sizeof(Keypoint) + kImageBytes / 2, 4},  // inside, over the lower rows
-      {kImageBytes, 64},                        // its first byte is the image's last pixel
-      {0, SIZE_MAX}};                           // a capacity past the end of memory
+      {0, 1},                               // its last byte is the first pixel
+      {kFirst + 20 * kStride + 1, 4},       // inside, over the lower rows
+      {kLast, 64},                          // its first byte is the last pixel
+      {kRow10End - 1, 1},                   // its first byte is row 10's last pixel
+      {kFirst + 11 * kStride + 1 - kK, 1},  // from row 10's padding to row 11's first pixel
+      {0, SIZE_MAX}};                       // a capacity past the end of memory
   for (const Case& c : overlapping) {
     Keypoint* out = reinterpret_cast<Keypoint*>(storage + c.offset);
     const Result r = detector.detect(view, opts(), out, c.capacity);
@@ -294,15 +314,20 @@ TEST_P(ValidationTest, OutputOverlappingTheImage) {
     EXPECT_EQ(detector.detect_rows(view, opts(), 0, kH, out, c.capacity).status, Status::invalid_argument);
     EXPECT_TRUE(std::equal(before.begin(), before.end(), storage)) << c.offset;
   }
-  // adjacent but disjoint, just before the first pixel and just after the last: allowed,
-  // and the image is unchanged
-  const Result ahead = detector.detect(view, opts(), reinterpret_cast<Keypoint*>(storage), 1);
-  EXPECT_TRUE(ahead.status == Status::ok || ahead.status == Status::truncated) << ahead.message;
-  const Result behind = detector.detect(
-      view, opts(), reinterpret_cast<Keypoint*>(storage + sizeof(Keypoint) + kImageBytes), 63);
-  EXPECT_TRUE(behind.status == Status::ok || behind.status == Status::truncated) << behind.message;
-  EXPECT_TRUE(std::equal(before.begin() + sizeof(Keypoint), before.begin() + sizeof(Keypoint) + kImageBytes,
-                         storage + sizeof(Keypoint)));
+  // Just after the last pixel (the next aligned byte), and the 30-byte padding after row 10
+  // (two keypoints from its first aligned byte, ending 3 bytes before row 11): allowed, the
+  // same keypoints as into a buffer of its own, and the pixels unchanged.
+  const Case allowed[] = {{kLast + 1 + 3, 64}, {kRow10End + 3, 2}};
+  static_assert(kRow10End + 3 + 2 * kK < kFirst + 11 * kStride, "inside the padding");
+  for (const Case& c : allowed) {
+    Keypoint* out = reinterpret_cast<Keypoint*>(storage + c.offset);
+    const Result r = detector.detect(view, opts(), out, c.capacity);
+    EXPECT_EQ(r.status, want.size() > c.capacity ? Status::truncated : Status::ok) << c.offset << ": " << r.message;
+    EXPECT_EQ(r.found, want.size()) << c.offset;
+    const std::vector<Keypoint> got(out, out + r.written);
+    EXPECT_TRUE(spec::same(got, std::vector<Keypoint>(want.begin(), want.begin() + r.written))) << c.offset;
+    EXPECT_TRUE(pixels_unchanged()) << c.offset;
+  }
 }
 
 TEST_P(ValidationTest, RowRangeOutOfTheImage) {

@@ -110,7 +110,7 @@ fc_detector* fc_detector_create(void);
 void fc_detector_destroy(fc_detector* detector);
 
 /* Writes at most `capacity` keypoints to `out` in raster order; `out` must not overlap the
- * image (FC_INVALID_ARGUMENT). FC_OK: all of them were written; FC_TRUNCATED: the first
+ * image's pixels (FC_INVALID_ARGUMENT; the padding between rows may hold it). FC_OK: all of them were written; FC_TRUNCATED: the first
  * `capacity` were (their output is valid, and `found` is the total, so out = NULL with
  * capacity 0 counts); any other status: nothing was written.
  * `result` may be NULL; the status is also returned. result->message is never NULL. */

@@ -97,7 +97,8 @@ class Detector {
   Detector& operator=(Detector&& other) noexcept;
 
   // Writes at most `capacity` keypoints, in raster order, to `out`, which must not overlap
-  // the image (invalid_argument). On any error nothing is written.
+  // the image's pixels (invalid_argument; the padding between rows may hold it). On any
+  // error nothing is written.
   Result detect(const ImageView& image, const Options& options, Keypoint* out,
                 std::size_t capacity) noexcept;
   // Convenience: all keypoints into `out` (replaced). On any error, out_of_memory included,

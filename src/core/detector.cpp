@@ -383,11 +383,12 @@ Result no_workspace() {
   return r;
 }
 
-// Whether the caller's buffer [out, out + capacity) shares a byte with the image's rows
-// (their span, from the first pixel to the last). Keypoints written there would land in
-// rows not yet classified and change the corners found. An image validation refuses (null,
-// sizes, a span that does not fit the address space) is left to it, so that its error is
-// the one reported.
+// Whether the caller's buffer [out, out + capacity) shares a byte with the image's pixels
+// (each row's `width` bytes; the padding between rows is not the view's and is never read,
+// SPEC section 1, so a buffer there is the caller's to place). Keypoints written over pixels
+// would land in rows not yet classified and change the corners found. An image validation
+// refuses (null, sizes, a span that does not fit the address space) is left to it, so that
+// its error is the one reported.
 bool output_overlaps_image(const ImageView& image, const Keypoint* out, std::size_t capacity) noexcept {
   if (out == nullptr || capacity == 0 || image.width <= 0 || image.height <= 0 ||
       detail::validate_image(image).status != Status::ok)
@@ -403,7 +404,11 @@ bool output_overlaps_image(const ImageView& image, const Keypoint* out, std::siz
   const std::uintptr_t room = UINTPTR_MAX - out_first;
   const std::uintptr_t out_end =
       capacity > room / sizeof(Keypoint) ? UINTPTR_MAX : out_first + capacity * sizeof(Keypoint);
-  return out_first < end && first < out_end;
+  if (out_end <= first || out_first >= end) return false;
+  // The first row whose pixels end after out_first; the buffer overlaps the pixels iff that
+  // row starts before the buffer ends (each later row starts later still).
+  const std::uintptr_t y = out_first < first + width ? 0 : (out_first - first - width) / stride + 1;
+  return y <= rows && first + y * stride < out_end;
 }
 
 Result overlapping_output() {
