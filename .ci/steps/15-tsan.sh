@@ -28,7 +28,7 @@ for part in '/scalar' '/avx2' '/avx512$' '/avx512_vbmi2' '^ThreadedFrames\.' '^G
 done
 expected=$(grep -c '^  ' <<<"$listed")
 out=$(TSAN_OPTIONS=halt_on_error=1 FASTCORNER_TEST_SCALE=${FASTCORNER_TEST_SCALE:-0.1} \
-  build-tsan/tests/test_threads --gtest_brief=1 --gtest_filter="$filter" 2>&1) ||
+  build-tsan/tests/test_threads --gtest_filter="$filter" 2>&1) ||
   { echo "$out"; echo "15-tsan: test_threads failed under ThreadSanitizer" >&2; exit 1; }
 echo "$out" | tail -5
 skipped=$(grep -E '^\[  SKIPPED \] [A-Za-z]' <<<"$out" | grep -Ev '/avx512(_vbmi2)?( |,|$)' || true)
