@@ -66,9 +66,14 @@ def parse(results):
 
 
 def errored(results):
-    """The cases that reported an error: no row of theirs is in any table or mean."""
-    return [(re.sub(r"/real_time$", "", b["name"]), b.get("error_message", ""))
-            for b in results.get("benchmarks", []) if b.get("error_occurred")]
+    """The cases that reported an error, each once however many repetitions reported it: no
+    row of theirs is in any table or mean."""
+    cases = {}
+    for b in results.get("benchmarks", []):
+        if b.get("error_occurred"):
+            name = re.sub(r"/real_time$", "", b.get("run_name", b["name"]))
+            cases.setdefault(name, b.get("error_message", ""))
+    return list(cases.items())
 
 
 def fmt(value, digits=2):
@@ -86,9 +91,9 @@ def down(value, digits=2):
     return f"{math.floor(value * scale + 1e-9) / scale:.{digits}f}"
 
 
-def times(value):
+def times(value, digits=1):
     """A multiple such as 12.3x, or "-" where nothing was measured."""
-    return "-" if value is None else f"{fmt(value, 1)}x"
+    return "-" if value is None else f"{fmt(value, digits)}x"
 
 
 def ratio_cell(row):
@@ -125,7 +130,7 @@ def thread_table(rows):
         lines.append(
             f"| {r['parts'][1]} | {r['parts'][2]} | {r['keypoints']:.0f} | {fmt(r['ms_1t'], 3)} | "
             f"{fmt(r.get('ms_2t'), 3)} | {down(r['speedup'])}x | {fmt(r.get('ms_spawned'), 3)} | "
-            f"{fmt(r.get('speedup_spawned'))}x | {'yes' if r.get('identical') == 1 else '**no**'} |"
+            f"{times(r.get('speedup_spawned'), 2)} | {'yes' if r.get('identical') == 1 else '**no**'} |"
         )
     speedups = [r["speedup"] for r in rows if "speedup" in r and r.get("identical") == 1]
     differ = sum(1 for r in rows if r.get("identical") != 1)

@@ -78,10 +78,29 @@ class Report(unittest.TestCase):
         self.assertIn("1 of 4 frames differ from cv::FAST", row)
         self.assertTrue(row.endswith("| 1.50 |"), row)
 
+    def test_an_errored_case_repeated_counts_once(self):
+        name = "matrix/avx2/9_16/nms/graf1/1920x1080/real_time"
+        rows = [r for r in matrix() if r["name"] != name]
+        rows += [{"name": name, "run_name": name, "run_type": "iteration", "error_occurred": True,
+                  "error_message": "out of memory"}] * 3
+        rc, text, _ = self.run_report(rows)
+        self.assertEqual(rc, 0)
+        self.assertIn("1 of 4 frames failed (error)", self.bars_row(text, "avx2"))
+        self.assertIn("1 case(s) reported an error", text)
+
     def test_without_opencv_no_bar_is_computed(self):
-        rc, text, _ = self.run_report(matrix(cv=False), {"opencv_version": "not built with OpenCV"})
+        # a headline case and a threads case without cv::FAST or the yardstick: their cells
+        # say "-", never "-x"
+        extra = [{"name": "headline/astronaut/512x512-own", "run_type": "iteration", "ms": 0.1,
+                  "MPix_s": 2600.0, "keypoints": 1000, "x_floor": 20.0},
+                 {"name": "threads/astronaut/1920x1080", "run_type": "iteration", "ms_1t": 0.2,
+                  "ms_2t": 0.1, "speedup": 2.0, "identical": 1, "keypoints": 1000}]
+        rc, text, _ = self.run_report(matrix(cv=False) + extra,
+                                      {"opencv_version": "not built with OpenCV"})
         self.assertEqual(rc, 0)
         self.assertIn("No cv::FAST in this run", text)
+        self.assertIn("| astronaut | 512x512 (own) |", text)
+        self.assertIn("| astronaut | 1920x1080 |", text)
         self.assertNotIn("frames differ from cv::FAST", text)
         self.assertNotIn("-x", text)
 
