@@ -40,7 +40,9 @@ set(hwy_kernels "")
 # example HWY_DISABLED_TARGETS in CMAKE_CXX_FLAGS) leaves the kernel out with a warning.
 function(fastcorner_add_hwy_kernel entry target)
   cmake_push_check_state(RESET)
-  string(REPLACE ";" " " CMAKE_REQUIRED_FLAGS "${ARGN}")
+  # the build type's flags too: try_compile applies its own configuration's, not the build's
+  string(TOUPPER "${CMAKE_BUILD_TYPE}" config)
+  string(REPLACE ";" " " CMAKE_REQUIRED_FLAGS "${CMAKE_CXX_FLAGS_${config}};${ARGN}")
   set(CMAKE_REQUIRED_INCLUDES ${hwy_include})
   set(defines "")
   foreach(d IN LISTS hwy_common_defines)
@@ -48,7 +50,7 @@ function(fastcorner_add_hwy_kernel entry target)
   endforeach()
   set(CMAKE_REQUIRED_DEFINITIONS ${defines})
   # (the cached answer is keyed by the flags, so a change of CMAKE_CXX_FLAGS asks again)
-  string(MD5 key "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${CMAKE_BUILD_TYPE}} ${ARGN}")
+  string(MD5 key "${CMAKE_CXX_FLAGS} ${CMAKE_REQUIRED_FLAGS}")
   string(SUBSTRING ${key} 0 8 key)
   check_cxx_source_compiles("
     #include <hwy/highway.h>
@@ -56,8 +58,8 @@ function(fastcorner_add_hwy_kernel entry target)
     int main() { return 0; }" FASTCORNER_HWY_${target}_STATIC_${key})
   cmake_pop_check_state()
   if(NOT FASTCORNER_HWY_${target}_STATIC_${key})
-    message(WARNING "fastcorner: the flags ${ARGN} (with CMAKE_CXX_FLAGS) do not give Highway "
-                    "the static target ${target}; the ${entry} kernel is left out")
+    message(WARNING "fastcorner: the flags ${ARGN} (with CMAKE_CXX_FLAGS and the build type's) do not give "
+                    "Highway the static target ${target}; the ${entry} kernel is left out")
     return()
   endif()
   set(hwy_kernels ${hwy_kernels} ${entry} PARENT_SCOPE)
