@@ -18,6 +18,9 @@
 #   Highway's N_AVX2 / N_AVX3..., namespaces such as fastcorner::avx2, template arguments
 #   such as xsimd::avx2 or xsimd::avx), AVX-512 only with avx512... or N_AVX3..., so that a
 #   COMDAT function the linker could give the baseline cannot carry them.
+# The classes are three (baseline, AVX, AVX-512): an SSE2 object's SSSE3, SSE4 or POPCNT
+# instruction, or a VBMI one in the avx512 object, is not seen; those kernels' instruction
+# sets are held by their compile flags alone.
 # So that the check can fail, it also insists on finding ymm in fastcorner::avx2 and zmm in
 # fastcorner::avx512 when those kernels are compiled in.
 #
