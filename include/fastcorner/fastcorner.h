@@ -110,9 +110,10 @@ fc_detector* fc_detector_create(void);
 void fc_detector_destroy(fc_detector* detector);
 
 /* Writes at most `capacity` keypoints to `out` in raster order; `out` must not overlap the
- * image's pixels (FC_INVALID_ARGUMENT; the padding between rows may hold it). FC_OK: all of them were written; FC_TRUNCATED: the first
- * `capacity` were (their output is valid, and `found` is the total, so out = NULL with
- * capacity 0 counts); any other status: nothing was written.
+ * image's pixels (FC_INVALID_ARGUMENT; the padding between rows may hold it). FC_OK: all of
+ * them were written; FC_TRUNCATED: the first `capacity` were (their output is valid, and
+ * `found` is the total, so out = NULL with capacity 0 counts); any other status: nothing was
+ * written.
  * `result` may be NULL; the status is also returned. result->message is never NULL. */
 fc_status fc_detect(fc_detector* detector, const fc_image* image, const fc_options* options,
                     fc_keypoint* out, size_t capacity, fc_result* result);

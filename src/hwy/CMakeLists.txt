@@ -58,8 +58,9 @@ function(fastcorner_add_hwy_kernel entry target)
     int main() { return 0; }" FASTCORNER_HWY_${target}_STATIC_${key})
   cmake_pop_check_state()
   if(NOT FASTCORNER_HWY_${target}_STATIC_${key})
-    message(WARNING "fastcorner: the flags ${ARGN} (with CMAKE_CXX_FLAGS and the build type's) do not give "
-                    "Highway the static target ${target}; the ${entry} kernel is left out")
+    message(WARNING "fastcorner: the flags ${ARGN} (with CMAKE_CXX_FLAGS and the build "
+                    "type's) do not give Highway the static target ${target}; the ${entry} "
+                    "kernel is left out")
     return()
   endif()
   set(hwy_kernels ${hwy_kernels} ${entry} PARENT_SCOPE)
