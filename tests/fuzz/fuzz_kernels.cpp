@@ -57,33 +57,20 @@ bool same(const Keypoint* a, std::size_t na, const std::vector<Keypoint>& b, std
 
 }  // namespace
 
-// Once: threads on images of any size, and the kernels this run compares, named, so that a
-// build that lost one (a failed compile probe leaves it out with only a warning) is seen;
-// with FASTCORNER_EXPECT_KERNELS set (.ci/run sets it) one not compiled in is fatal. A
-// kernel this CPU cannot run is named as skipped, as the test suite skips it.
+// Once: threads on images of any size, and the kernels this run compares named (with those
+// compiled in that this CPU cannot run), so that a log shows what was fuzzed. A kernel that
+// FASTCORNER_EXPECT_KERNELS lists but the build left out fails tests/fuzz/build.sh's
+// configure, as it fails every other build's.
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   fastcorner::detail::set_min_pixels_per_thread(0);
-  std::string compared, skipped, compiled;
+  std::string compared, skipped;
   for (std::size_t i = 0; i < fastcorner::kernel_count(); ++i) {
     const fastcorner::KernelInfo k = fastcorner::kernel_info(i);
-    if (!k.compiled) continue;
-    compiled += std::string(" ") + k.name;
-    (k.supported ? compared : skipped) += std::string(" ") + k.name;
+    if (k.compiled) (k.supported ? compared : skipped) += std::string(" ") + k.name;
   }
   std::fprintf(stderr, "fuzz_kernels: comparing with reference:%s\n", compared.c_str());
   if (!skipped.empty())
     std::fprintf(stderr, "fuzz_kernels: compiled in, not runnable on this CPU:%s\n", skipped.c_str());
-  if (const char* expect = std::getenv("FASTCORNER_EXPECT_KERNELS")) {
-    std::string list = std::string(" ") + expect + " ";
-    for (char& c : list) if (c == '_') c = '-';
-    for (std::size_t at = 0, end; (end = list.find(' ', at + 1)) != std::string::npos; at = end) {
-      const std::string want = list.substr(at + 1, end - at - 1);
-      if (!want.empty() && (compiled + " ").find(" " + want + " ") == std::string::npos) {
-        std::fprintf(stderr, "fuzz_kernels: expected kernel %s is not compiled in\n", want.c_str());
-        std::abort();
-      }
-    }
-  }
   return 0;
 }
 
