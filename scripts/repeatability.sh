@@ -3,7 +3,7 @@
 # Builds tools/repeatability (needs Eigen; OpenCV adds its FAST and Harris for comparison),
 # runs it on data/ (graf1 -> graf3 with H1to3p.xml, and the bundled photographs warped,
 # blurred, noisy and relit) and rewrites docs/repeatability-tables.md and
-# docs/repeatability.svg. Not part of CI; takes about half a minute.
+# docs/repeatability.svg. Not part of CI; about 4 s once the tool is built.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build-repeatability}

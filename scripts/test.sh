@@ -13,3 +13,10 @@ expect=${FASTCORNER_EXPECT_KERNELS:-}
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DFASTCORNER_EXPECT_KERNELS="${expect// /;}" "$@" >/dev/null
 cmake --build "$build" -j"$(nproc)"
 ctest --test-dir "$build" --output-on-failure -j"$(nproc)"
+# ctest shows a skipped test as "***Skipped" only; the reason each gave (a kernel not compiled
+# in, or one this CPU cannot run) is in its log: listed here, with how many tests gave it.
+log="$build/Testing/Temporary/LastTest.log"
+if [ -f "$log" ] && grep -q ': Skipped$' "$log"; then
+  echo "Skipped tests, by reason (each test's output is in $log):"
+  grep -A1 ': Skipped$' "$log" | grep -v -e ': Skipped$' -e '^--$' | sort | uniq -c | sort -rn
+fi

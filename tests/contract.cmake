@@ -39,7 +39,10 @@ if(TARGET test_forcing)
   endforeach()
   list(REMOVE_DUPLICATES forced_names)
   list(JOIN forced_names "," forced_list)
-  target_compile_definitions(test_forcing PRIVATE FASTCORNER_FORCING_NAMES="${forced_list}")
+  # FASTCORNER_WITH_<kernel>, as the library has them: KernelEntries.EachNameRunsItsOwnCode
+  # checks the registry's functions against a table of its own.
+  target_compile_definitions(test_forcing PRIVATE FASTCORNER_FORCING_NAMES="${forced_list}"
+    ${FASTCORNER_KERNEL_DEFINES})
   foreach(name IN LISTS forced_names ITEMS bogus-kernel auto)
     add_test(NAME forcing.${name} COMMAND test_forcing --gtest_filter=ForcedByEnvironment.*)
     set_tests_properties(forcing.${name} PROPERTIES

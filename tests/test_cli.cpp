@@ -443,6 +443,22 @@ TEST_F(Cli, JsonNamesTheKernelAndTheImage) {
   const fastcorner::DispatchInfo d = fastcorner::dispatch_info();  // this process has no variable set
   EXPECT_NE(j.find(std::string("\"dispatch\": {\"auto\": \"") + d.active_kernel + "\", \"basis\": "),
             std::string::npos) << j;
+  // The kernel that ran, not the one asked for: auto runs the dispatcher's choice, and "hwy"
+  // the Highway target it stands for (the name asked for passed the test that forced scalar)
+  Outcome by_auto = run({"detect", kPhoto, "--format", "json", "--quiet"});
+  ASSERT_EQ(by_auto.status, 0) << by_auto.err;
+  EXPECT_NE(by_auto.out.find(std::string("\"kernel\": \"") + d.active_kernel + "\""), std::string::npos)
+      << by_auto.out.substr(0, 400);
+  bool hwy_runs = false;
+  for (std::size_t i = 0; i < fastcorner::kernel_count(); ++i) {
+    const fastcorner::KernelInfo k = fastcorner::kernel_info(i);
+    hwy_runs = hwy_runs || (std::strcmp(k.name, "hwy") == 0 && k.compiled && k.supported);
+  }
+  if (hwy_runs) {
+    Outcome by_hwy = run({"detect", kPhoto, "--format", "json", "--kernel", "hwy", "--quiet"});
+    ASSERT_EQ(by_hwy.status, 0) << by_hwy.err;
+    EXPECT_NE(by_hwy.out.find("\"kernel\": \"hwy-"), std::string::npos) << by_hwy.out.substr(0, 400);
+  }
 }
 
 // A FASTCORNER_KERNEL that is not honoured is said in the JSON and on stderr (the output
@@ -535,14 +551,37 @@ TEST_F(Cli, ReadsPgm) {
   EXPECT_EQ(from_pgm.out, from_png.out);
 }
 
+// The table's rows, in the registry's order, say what kernel_info() says: compiled,
+// supported, and a `*` on the one auto runs (an empty column passed the test that looked only
+// for the names: a review session).
 TEST_F(Cli, KernelsListsEveryKernel) {
   Outcome r = run({"kernels"});
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("\nscalar "), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("\nreference "), std::string::npos) << r.out;
-  for (std::size_t i = 0; i < fastcorner::kernel_count(); ++i)
-    EXPECT_NE(r.out.find(std::string("\n") + fastcorner::kernel_info(i).name + " "), std::string::npos)
-        << fastcorner::kernel_info(i).name;
+  std::vector<std::string> lines;
+  std::istringstream text(r.out);
+  for (std::string line; std::getline(text, line);) lines.push_back(line);
+  ASSERT_GE(lines.size(), fastcorner::kernel_count() + 2) << r.out;
+  EXPECT_EQ(lines[0].rfind("kernel ", 0), 0u) << lines[0];
+  auto column = [](const std::string& line, std::size_t from, std::size_t width) {
+    std::string c = line.size() > from ? line.substr(from, width) : "";
+    while (!c.empty() && c.back() == ' ') c.pop_back();
+    return c;
+  };
+  int starred = 0;
+  for (std::size_t i = 0; i < fastcorner::kernel_count(); ++i) {
+    const fastcorner::KernelInfo k = fastcorner::kernel_info(i);
+    const std::string& line = lines[i + 1];
+    SCOPED_TRACE(line);
+    // printf("%-15s %-9s %-10s %-5s %s\n"): name, compiled, supported, auto, description
+    EXPECT_EQ(column(line, 0, 15), k.name);
+    EXPECT_EQ(column(line, 16, 9), k.compiled ? "yes" : "no");
+    EXPECT_EQ(column(line, 26, 10), k.supported ? "yes" : "no");
+    EXPECT_EQ(column(line, 37, 5), k.active ? "*" : "");
+    EXPECT_EQ(line.size() > 43 ? line.substr(43) : "", k.description);
+    starred += column(line, 37, 5) == "*";
+    if (k.active) EXPECT_STREQ(k.name, fastcorner::dispatch_info().active_kernel);
+  }
+  EXPECT_EQ(starred, 1) << r.out;
   EXPECT_NE(r.out.find(std::string("auto picks: ") + fastcorner::dispatch_info().active_kernel),
             std::string::npos)
       << r.out;

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "dispatch/cpu_features.hpp"
+#include "dispatch/kernels.hpp"
 #include "dispatch/registry.hpp"
 #include "spec/spec_support.hpp"
 
@@ -44,7 +45,19 @@ Canvas noise_image() {
 TEST(ForcedByEnvironment, UsableKernelRunsOthersFallBackWithAReason) {
   const char* env = std::getenv("FASTCORNER_KERNEL");
   std::string requested = env ? env : "";
+  // The choice, and the first frame after it, print nothing whatever the variable says (a
+  // print planted in the fallback passed every test: a review session).
+  testing::internal::CaptureStdout();
+  testing::internal::CaptureStderr();
   const fastcorner::DispatchInfo d = fastcorner::dispatch_info();
+  {
+    const Canvas img = noise_image();
+    fastcorner::Detector first;
+    std::vector<Keypoint> corners;
+    EXPECT_TRUE(first.detect(img.view(), Options{}, corners).ok());
+  }
+  EXPECT_EQ(testing::internal::GetCapturedStdout(), "");
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
   ASSERT_NE(d.active_kernel, nullptr);
   ASSERT_NE(d.requested, nullptr);
   ASSERT_NE(d.fallback_reason, nullptr);
@@ -200,6 +213,89 @@ TEST(CpuFeatures, TheVendorIsTheCompilersAnswer) {
   EXPECT_EQ(fastcorner::detail::cpu_features().amd, !!__builtin_cpu_is("amd"));
 }
 #endif
+
+// The tests above know a kernel ran by its name in the result, which the detector takes from
+// the registry entry it ran; and every kernel gives the same keypoints by design. So an entry
+// that named one kernel and held another's code (a planted "avx2" entry with sse2's function
+// passed every test: a review session) is seen only here, against a table of the kernels'
+// own functions kept apart from dispatch/registry.cpp, by the same FASTCORNER_WITH_<kernel>
+// the library is built with (tests/contract.cmake).
+struct OwnCode {
+  const char* name;
+  fastcorner::detail::ClassifyBandFn classify;
+};
+const OwnCode kOwnCode[] = {
+    {"reference", &fastcorner::reference::classify_band},
+    {"scalar", &fastcorner::scalar::classify_band},
+#ifdef FASTCORNER_WITH_TREE
+    {"tree", &fastcorner::tree::classify_band},
+#endif
+#ifdef FASTCORNER_WITH_SSE2
+    {"sse2", &fastcorner::sse2::classify_band},
+#endif
+#ifdef FASTCORNER_WITH_AVX2
+    {"avx2", &fastcorner::avx2::classify_band},
+#endif
+#ifdef FASTCORNER_WITH_AVX512
+    {"avx512", &fastcorner::avx512::classify_band},
+#endif
+#ifdef FASTCORNER_WITH_AVX512_VBMI2
+    {"avx512-vbmi2", &fastcorner::avx512_vbmi2::classify_band},
+#endif
+#ifdef FASTCORNER_WITH_NEON
+    {"neon", &fastcorner::neon::classify_band},
+#endif
+#ifdef FASTCORNER_WITH_XSIMD_SSE2
+    {"xsimd-sse2", &fastcorner::xsimd_sse2::classify_band},
+#endif
+#ifdef FASTCORNER_WITH_XSIMD_AVX2
+    {"xsimd-avx2", &fastcorner::xsimd_avx2::classify_band},
+#endif
+#ifdef FASTCORNER_WITH_XSIMD_AVX512
+    {"xsimd-avx512", &fastcorner::xsimd_avx512::classify_band},
+#endif
+#ifdef FASTCORNER_WITH_XSIMD_NEON
+    {"xsimd-neon", &fastcorner::xsimd_neon::classify_band},
+#endif
+#ifdef FASTCORNER_WITH_HWY_SSE4
+    {"hwy-sse4", &fastcorner::hwy_sse4::classify_band},
+#endif
+#ifdef FASTCORNER_WITH_HWY_AVX2
+    {"hwy-avx2", &fastcorner::hwy_avx2::classify_band},
+#endif
+#ifdef FASTCORNER_WITH_HWY_AVX3
+    {"hwy-avx3", &fastcorner::hwy_avx3::classify_band},
+#endif
+#ifdef FASTCORNER_WITH_HWY_NEON
+    {"hwy-neon", &fastcorner::hwy_neon::classify_band},
+#endif
+};
+
+TEST(KernelEntries, EachNameRunsItsOwnCode) {
+  using fastcorner::detail::KernelEntry;
+  for (std::size_t i = 0; i < fastcorner::detail::registry_size(); ++i) {
+    const KernelEntry& k = fastcorner::detail::registry_entry(i);
+    SCOPED_TRACE(k.name);
+    const OwnCode* own = nullptr;
+    for (const OwnCode& c : kOwnCode) own = std::strcmp(c.name, k.name) == 0 ? &c : own;
+    if (std::strcmp(k.name, "hwy") == 0) {
+      // "hwy" runs the entry of the Highway target it stands for, which is checked here too
+      EXPECT_EQ(own, nullptr);
+      if (k.classify == nullptr || !fastcorner::detail::usable(k)) continue;
+      const KernelEntry* target = fastcorner::detail::concrete_kernel(&k, fastcorner::detail::cpu_features());
+      ASSERT_NE(target, nullptr);
+      EXPECT_EQ(std::strncmp(target->name, "hwy-", 4), 0) << target->name;
+      continue;
+    }
+    if (own == nullptr) {
+      EXPECT_EQ(k.classify, nullptr) << "compiled in, but not in this test's table";
+    } else {
+      EXPECT_EQ(k.classify, own->classify) << "the entry holds another kernel's code";
+    }
+  }
+  for (const OwnCode& c : kOwnCode)  // every kernel the build has is registered
+    EXPECT_NE(fastcorner::detail::find_kernel(c.name), nullptr) << c.name;
+}
 
 #ifdef FASTCORNER_FORCING_NAMES
 // tests/contract.cmake makes one forcing.<name> ctest entry per registry name it finds in

@@ -112,9 +112,11 @@ TEST_P(KernelEquivalence, MatchesReferenceOnRandomImages) {
       const unsigned seed = 1000003u * pattern + i;
       std::mt19937 rng(seed);
       std::uniform_int_distribution<int> u(0, 1 << 30);
-      // Widths up to 3 * 64 + 8 one time in four, so that every tail length after one, two
-      // and three full blocks of a 64-lane kernel occurs (issue 3: 7 .. 3 * 32 + 7 and beyond).
-      const int w = u(rng) % 4 == 0 ? 1 + u(rng) % 200 : 1 + u(rng) % 110;
+      // Widths up to 262 one time in four, so that every tail length after one, two and three
+      // full blocks of a 64-lane kernel occurs: 6 + 3 * 64 + 63 = 261 for the radius-3 circle
+      // (issue 3 asks for 7 .. 3 * 32 + 7; until the thirty-first session the widths stopped at
+      // 200, and a kernel wrong only on tails of 59 to 63 pixels after three blocks passed here).
+      const int w = u(rng) % 4 == 0 ? 1 + u(rng) % 262 : 1 + u(rng) % 110;
       const int h = u(rng) % 8 == 0 ? 1 + u(rng) % 200 : 1 + u(rng) % 24;
       const std::ptrdiff_t stride = w + (u(rng) % 3 == 0 ? u(rng) % 70 : 0);
       const std::size_t offset = u(rng) % 64;

@@ -320,7 +320,7 @@ int main(int argc, char** argv) {
     else if (a == "--markdown" && i + 1 < argc) md_path = argv[++i];
     else if (a == "--exact-k") g_include_ties = false;
     else {
-      std::fprintf(stderr, "usage: repeatability [--data DIR] [--threshold T] [--svg FILE] [--markdown FILE]\n");
+      std::fprintf(stderr, "usage: repeatability [--data DIR] [--threshold T] [--svg FILE] [--markdown FILE] [--exact-k]\n");
       return 2;
     }
   }

@@ -8,13 +8,14 @@
 # default on Intel ones, with the largest per-band state); plus the pool's own tests
 # (ThreadedFrames: helpers released by move assignment, no allocation on frames seen
 # before) and the band planner. Randomised parts at a tenth of their counts, as in the
-# other sanitizer step.
+# other sanitizer step. Then tests/test_first_call: eight threads making a process's first
+# calls at once (the dispatcher's choice, once and thread-safe).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS=-fsanitize=thread \
   -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread -DFASTCORNER_BUILD_BENCH=OFF \
   -DFASTCORNER_BUILD_TOOLS=OFF >/dev/null
-cmake --build build-tsan -j"$(nproc)" --target test_threads
+cmake --build build-tsan -j"$(nproc)" --target test_threads test_first_call
 filter='*/scalar:*/avx2:*/avx512:*/avx512_vbmi2:GuidedBands.*:ThreadedFrames.*'
 # What the filter selects must hold each of the four kernels and the pool's tests (a renamed
 # test or kernel would otherwise leave a run of three tests that passes), and every selected
@@ -37,3 +38,8 @@ ran=$(sed -n 's/^\[==========\] \([0-9]*\) tests\? from .* ran\..*/\1/p' <<<"$ou
 [ "$ran" = "$expected" ] ||
   { echo "15-tsan: $expected tests selected, ${ran:-none} ran" >&2; exit 1; }
 echo "15-tsan: $ran tests ran under ThreadSanitizer, no race reported"
+out=$(TSAN_OPTIONS=halt_on_error=1 build-tsan/tests/test_first_call 2>&1) ||
+  { echo "$out"; echo "15-tsan: test_first_call failed under ThreadSanitizer" >&2; exit 1; }
+grep -q '^\[  PASSED  \] 1 test\.' <<<"$out" ||
+  { echo "$out"; echo "15-tsan: test_first_call did not pass its one test" >&2; exit 1; }
+echo "15-tsan: the first calls from eight threads at once, no race reported"

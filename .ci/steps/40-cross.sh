@@ -5,38 +5,45 @@
 #
 # Budget: emulation is ~10x slower than native, so the suite runs with
 # FASTCORNER_TEST_SCALE=0.05 (500 random images per pattern and kernel instead of 10,000;
-# every kernel gets the full count in the native CI run). The NEON kernel, which only these
-# runs can test, then gets its full 10,000 per pattern on aarch64 and on armv7.
+# every x86 kernel gets the full count in the native CI run). The three NEON kernels, which
+# only these runs can test, then get more: neon, xsimd-neon and hwy-neon the full 10,000 per
+# pattern on aarch64 (about 23 s a shard each), and on armv7, where a shard takes 86 to 100 s,
+# neon the full count and the two portable ones 2,500 (their source is the one template that
+# the x86 runs test at the full count).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 scripts/install-deps.sh core simd cross
 start=$(date +%s)
 export FASTCORNER_TEST_SCALE=${FASTCORNER_TEST_SCALE:-0.05}
 
-# full_neon QEMU TRIPLE BUILD: the randomised NEON-versus-reference tests at full count (every
-# test of the suite for the neon kernel must run and pass; none may skip). qemu runs one
-# thread, so the 10,000 images per pattern go to two processes side by side
-# (FASTCORNER_TEST_SHARD, tests/test_random_equivalence.cpp): half the time on armv7, where
-# one process took 215 s.
-full_neon() {
-  local dir out0 out1 pid0 pid1 status=0
+# random_images QEMU TRIPLE BUILD KERNEL [SCALE]: the kernel's randomised tests against
+# the reference at 10,000 images per pattern, or SCALE of that (every test of the suite for
+# the kernel must run and pass; none may skip). qemu runs one thread, so the images go to two
+# processes side by side (FASTCORNER_TEST_SHARD, tests/test_random_equivalence.cpp): half the
+# time on armv7, where one process took 215 s for neon.
+random_images() {
+  local dir out0 out1 pid0 pid1 status=0 scale=${5:-} scaled
   dir=$(mktemp -d)
-  FASTCORNER_TEST_SHARD=0/2 env -u FASTCORNER_TEST_SCALE "$1" -L "/usr/$2" \
-    "$3/tests/test_random_equivalence" --gtest_filter='*/neon' >"$dir/0" 2>&1 &
+  scaled=(env -u FASTCORNER_TEST_SCALE)
+  [ -z "$scale" ] || scaled=(env FASTCORNER_TEST_SCALE="$scale")
+  FASTCORNER_TEST_SHARD=0/2 "${scaled[@]}" "$1" -L "/usr/$2" \
+    "$3/tests/test_random_equivalence" --gtest_filter="*/$4" >"$dir/0" 2>&1 &
   pid0=$!
-  FASTCORNER_TEST_SHARD=1/2 env -u FASTCORNER_TEST_SCALE "$1" -L "/usr/$2" \
-    "$3/tests/test_random_equivalence" --gtest_filter='*MatchesReferenceOnRandomImages/neon' >"$dir/1" 2>&1 &
+  FASTCORNER_TEST_SHARD=1/2 "${scaled[@]}" "$1" -L "/usr/$2" \
+    "$3/tests/test_random_equivalence" --gtest_filter="*MatchesReferenceOnRandomImages/$4" >"$dir/1" 2>&1 &
   pid1=$!
   wait "$pid0" || status=1
   wait "$pid1" || status=1
   out0=$(cat "$dir/0") out1=$(cat "$dir/1")
   rm -rf "$dir"
   for out in "$out0" "$out1"; do
+    # scaled runs say so (FASTCORNER_TEST_SCALE: N images per pattern), full ones must not
     [ "$status" -eq 0 ] && grep -Eq '\[  PASSED  \] [1-9][0-9]* tests?\.' <<<"$out" && ! grep -q SKIPPED <<<"$out" &&
-      grep -q 'FASTCORNER_TEST_SHARD' <<<"$out" && ! grep -q 'FASTCORNER_TEST_SCALE' <<<"$out" ||
-      { echo "$out0"; echo "$out1"; echo "40-cross: the neon kernel did not pass or did not run in full on $2" >&2; exit 1; }
+      grep -q 'FASTCORNER_TEST_SHARD' <<<"$out" &&
+      { [ -n "$scale" ] || ! grep -q 'FASTCORNER_TEST_SCALE' <<<"$out"; } ||
+      { echo "$out0"; echo "$out1"; echo "40-cross: $4 did not pass or did not run in full on $2" >&2; exit 1; }
   done
-  echo "== 40-cross: neon vs reference, 10,000 images per pattern on $2 (two shards): passed"
+  echo "== 40-cross: $4 vs reference, $([ -n "$scale" ] && grep -o '[0-9]* images per pattern' <<<"$out0" || echo '10000 images per pattern') on $2 (two shards): passed"
 }
 
 # The dispatcher checks NEON alone (HWCAP_NEON on armv7, nothing on aarch64), so no NEON
@@ -78,11 +85,13 @@ a32_beyond_neon='^(vfm[as]|vfnm[as]|vrint[anpmxzr]|vmaxnm|vminnm|vsel(eq|ge|gt|v
 # skip, each in a qemu process of its own (about a minute of the two runs). The forcing
 # tests, which check that FASTCORNER_KERNEL=avx2 falls back on ARM, still run.
 x86_cases='/(sse2|avx2|avx512|avx512_vbmi2|xsimd_sse2|xsimd_avx2|xsimd_avx512|hwy_sse4|hwy_avx2|hwy_avx3)([^_a-z0-9]|$)'
-# The NEON kernel's random images at 500 per pattern are left out too: full_neon runs them
-# at the full count right after.
-left_out="$x86_cases|MatchesReferenceOnRandomImages/neon([^_a-z0-9]|\$)"
+# The NEON kernels' random images at 500 per pattern are left out too: random_images runs
+# them at more right after.
+left_out="$x86_cases|MatchesReferenceOnRandomImages/(neon|xsimd_neon|hwy_neon)([^_a-z0-9]|\$)"
 CROSS_CTEST_ARGS="-E $left_out" scripts/cross-test.sh aarch64 build-cross-aarch64
-full_neon qemu-aarch64 aarch64-linux-gnu build-cross-aarch64
+for kernel in neon xsimd_neon hwy_neon; do
+  random_images qemu-aarch64 aarch64-linux-gnu build-cross-aarch64 "$kernel"
+done
 neon_only aarch64-linux-gnu-objdump build-cross-aarch64 "$a64_beyond_neon"
 echo "== 40-cross: aarch64 done ($(( $(date +%s) - start )) s)"
 # armv7: the whole suite too, but for the x86 kernels' cases and most of those of reference
@@ -92,7 +101,10 @@ echo "== 40-cross: aarch64 done ($(( $(date +%s) - start )) s)"
 # random images.
 plain_cases='^(Kernels/(OpenCvGolden|OutputTest|NmsTest|SegmentTest|ScoreTest|ValidationTest)|AllKernels/(KernelEquivalence|Threads))\.[A-Za-z]+/(reference|tree)([^_a-z0-9]|$)'
 CROSS_CTEST_ARGS="-E $left_out|$plain_cases" scripts/cross-test.sh armv7 build-cross-armv7
-full_neon qemu-arm arm-linux-gnueabihf build-cross-armv7
+random_images qemu-arm arm-linux-gnueabihf build-cross-armv7 neon
+for kernel in xsimd_neon hwy_neon; do
+  random_images qemu-arm arm-linux-gnueabihf build-cross-armv7 "$kernel" 0.25
+done
 neon_only arm-linux-gnueabihf-objdump build-cross-armv7 "$a32_beyond_neon"
 echo "== 40-cross: armv7 done ($(( $(date +%s) - start )) s)"
 # On the CPU without NEON the kernels that must run are scalar, tree and reference; the NEON
