@@ -68,6 +68,36 @@ else()
   message(STATUS "tools: Eigen3 not found (libeigen3-dev), repeatability is not built")
 endif()
 
+# fastcorner against cv::FAST on any photograph, for every kernel this CPU runs
+# (tools/opencv_compare.cpp; scripts/compare-opencv.sh builds and runs it).
+find_package(OpenCV QUIET COMPONENTS core features2d imgcodecs)
+if(OpenCV_FOUND)
+  add_executable(opencv_compare opencv_compare.cpp)
+  target_include_directories(opencv_compare PRIVATE ${PROJECT_SOURCE_DIR})
+  target_include_directories(opencv_compare SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(opencv_compare PRIVATE fastcorner ${OpenCV_LIBS})
+  target_compile_options(opencv_compare PRIVATE -Wall -Wextra)
+  if(TARGET fastcorner_imageio)
+    target_compile_definitions(opencv_compare PRIVATE FASTCORNER_TOOLS_HAVE_IMAGEIO)
+    target_link_libraries(opencv_compare PRIVATE fastcorner_imageio)
+  endif()
+  if(FASTCORNER_BUILD_TESTS AND NOT CMAKE_CROSSCOMPILING)
+    # It passes on a photograph for the dispatcher's kernel and scalar, by either reader...
+    add_test(NAME opencv_compare.identical COMMAND opencv_compare --kernels auto,scalar
+             ${PROJECT_SOURCE_DIR}/data/coffee.png)
+    set_tests_properties(opencv_compare.identical PROPERTIES PASS_REGULAR_EXPRESSION
+                         "\\| auto \\| [a-z0-9-]+ \\| 18 of 18 \\|.*Every case identical")
+    # ...and it can fail: OpenCV's 7_12 is wrong (docs/SPEC.md section 7); the list of the cases
+    # that differ is printed only then, with exit status 1
+    add_test(NAME opencv_compare.sees_differences COMMAND opencv_compare --kernels scalar
+             --pattern 7_12 ${PROJECT_SOURCE_DIR}/data/coffee.png)
+    set_tests_properties(opencv_compare.sees_differences PROPERTIES
+                         PASS_REGULAR_EXPRESSION "[0-9]+ cases differ")
+  endif()
+else()
+  message(STATUS "tools: OpenCV (core, features2d, imgcodecs) not found: opencv_compare is not built")
+endif()
+
 # The instruction throughputs docs/kernels-x86.md argues from, measured on this CPU (inline
 # x86-64 assembly, so x86-64 only).
 if(FASTCORNER_X86 AND CMAKE_SIZEOF_VOID_P EQUAL 8)
