@@ -2,8 +2,9 @@
 # compare-opencv.sh: fastcorner against OpenCV's cv::FAST on photographs of your own, for
 # every kernel this CPU runs (pattern 9_16; 18 cases each: thresholds 1 to 254, with and
 # without NMS; the same points, order and responses). Installs what is missing (core, simd,
-# opencv), builds tools/opencv_compare in ./build-compare, and runs it. Exit status 0 when
-# every case is identical, 1 when one differs, 2 for an image that cannot be read.
+# opencv), builds tools/opencv_compare in the repository's build-compare/, and runs it.
+# Exit status 0 when every case is identical, 1 when one differs, 2 for an image that
+# cannot be read.
 # Usage: scripts/compare-opencv.sh [tool options] [IMAGE|DIR ...]
 #   (default: the bundled photographs, data/*.png; a DIR stands for its .png, .jpg, .jpeg,
 #   .bmp, .pgm and .ppm files)
@@ -11,19 +12,19 @@
 #   --kernels NAME,... (default every kernel this CPU runs; "auto" is the dispatcher's choice,
 #   which FASTCORNER_KERNEL forces), --pattern 7_12|5_8 (OpenCV's wrong modes: they differ)
 set -euo pipefail
-cd "$(dirname "$0")/.."
-build=build-compare
+repo=$(cd "$(dirname "$0")/.." && pwd)  # image paths stay relative to the caller's directory
+build=$repo/build-compare
 options=() inputs=()
 while [ $# -gt 0 ]; do
   case $1 in
     --reader|--kernels|--pattern) [ $# -ge 2 ] || { echo "compare-opencv.sh: $1 needs a value" >&2; exit 2; }
                                   options+=("$1" "$2"); shift 2 ;;
-    -h|--help) sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     -*) echo "compare-opencv.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
     *) inputs+=("$1"); shift ;;
   esac
 done
-[ ${#inputs[@]} -gt 0 ] || inputs=(data)
+[ ${#inputs[@]} -gt 0 ] || inputs=("$repo/data")
 images=()
 for input in "${inputs[@]}"; do
   if [ -d "$input" ]; then
@@ -37,9 +38,9 @@ for input in "${inputs[@]}"; do
   fi
 done
 [ ${#images[@]} -gt 0 ] || { echo "compare-opencv.sh: no images in ${inputs[*]}" >&2; exit 2; }
-scripts/install-deps.sh core simd opencv
+"$repo/scripts/install-deps.sh" core simd opencv
 echo "== building tools/opencv_compare in $build/"
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DFASTCORNER_BUILD_TESTS=OFF \
+cmake -S "$repo" -B "$build" -DCMAKE_BUILD_TYPE=Release -DFASTCORNER_BUILD_TESTS=OFF \
   -DFASTCORNER_BUILD_BENCH=OFF >/dev/null
 cmake --build "$build" -j"$(nproc)" --target opencv_compare >/dev/null
 "$build/tools/opencv_compare" "${options[@]}" "${images[@]}"
