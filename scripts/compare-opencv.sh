@@ -28,7 +28,7 @@ done
 images=()
 for input in "${inputs[@]}"; do
   if [ -d "$input" ]; then
-    while IFS= read -r -d '' f; do images+=("$f"); done < <(find "$input" -maxdepth 1 -type f \
+    while IFS= read -r -d '' f; do images+=("$f"); done < <(find "$input" -maxdepth 1 -xtype f \
       \( -iname '*.png' -o -iname '*.jpg' -o -iname '*.jpeg' -o -iname '*.bmp' -o -iname '*.pgm' \
       -o -iname '*.ppm' \) -print0 | sort -z)
   elif [ -e "$input" ]; then

@@ -12,11 +12,14 @@ scripts/install-deps.sh core simd
 expect=${FASTCORNER_EXPECT_KERNELS:-}
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DFASTCORNER_EXPECT_KERNELS="${expect// /;}" "$@" >/dev/null
 cmake --build "$build" -j"$(nproc)"
-ctest --test-dir "$build" --output-on-failure -j"$(nproc)"
+status=0
+ctest --test-dir "$build" --output-on-failure -j"$(nproc)" || status=$?
 # ctest shows a skipped test as "***Skipped" only; the reason each gave (a kernel not compiled
-# in, or one this CPU cannot run) is in its log: listed here, with how many tests gave it.
+# in, or one this CPU cannot run) is in its log: listed here, with how many tests gave it,
+# after a failing run too (then the exit status is ctest's).
 log="$build/Testing/Temporary/LastTest.log"
 if [ -f "$log" ] && grep -q ': Skipped$' "$log"; then
   echo "Skipped tests, by reason (each test's output is in $log):"
   grep -A1 ': Skipped$' "$log" | grep -v -e ': Skipped$' -e '^--$' | sort | uniq -c | sort -rn
 fi
+exit "$status"

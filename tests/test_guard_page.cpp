@@ -2,7 +2,8 @@
 // every pattern, images whose last pixel is the last readable byte before a PROT_NONE page
 // (a SIMD tail that loads past the end of the last row faults), and images whose first
 // pixel is the first byte after a PROT_NONE page (nothing before the first pixel may be
-// read either). Widths 1 to 200 cover every tail length of 16-, 32- and 64-lane kernels;
+// read either). Widths 1 to 262 cover every tail length of 16-, 32- and 64-lane kernels,
+// after up to three blocks (6 + 3 * 64 + 63 = 261; 200 until the thirty-first session);
 // heights around each pattern's 2r + 1; stride == width and stride > width. The output is
 // also checked against the scalar kernel on a plain copy.
 #include <sys/mman.h>
@@ -91,7 +92,7 @@ class GuardPageTest : public KernelTest {
 TEST_P(GuardPageTest, NoReadOutsideTheView) {
   // The reference kernel has no lanes and so no tails: a sample of widths is enough for it.
   const int width_step = std::string(kernel()) == "reference" ? 7 : 1;
-  for (int width = 1; width <= 200; width += width_step) {
+  for (int width = 1; width <= 262; width += width_step) {
     // Under FASTCORNER_TEST_SCALE < 1 (qemu): fewer heights, still every width.
     static const std::vector<int> heights =
         reduced_scale() ? std::vector<int>{1, 3, 7, 8} : std::vector<int>{1, 3, 5, 7, 8, 12};
@@ -125,7 +126,7 @@ TEST_P(GuardPageTest, NoReadOutsideTheView) {
 // Every row of the view between PROT_NONE pages: each row's last pixel right before one
 // (a read into the padding between width and stride faults, which the test above, with
 // its one guard after the last row, cannot see), or each row's first pixel right after one
-// (a read before x = 0 of any row). Widths 1 to 200 and some that cut a row into several
+// (a read before x = 0 of any row). Widths 1 to 262 and some that cut a row into several
 // of the x86 kernels' chunks of blocks (64 blocks: 1024, 2048 and 4096 pixels). A review
 // session's stricter harness, made a test in the twenty-fifth session.
 class RowGuardedImage {
@@ -172,7 +173,7 @@ class RowGuardedImage {
 TEST_P(GuardPageTest, EveryRowBetweenGuardPages) {
   std::vector<int> widths;
   const int width_step = std::string(kernel()) == "reference" ? 7 : 1;
-  for (int width = 1; width <= 200; width += width_step) widths.push_back(width);
+  for (int width = 1; width <= 262; width += width_step) widths.push_back(width);
   for (int width : {255, 257, 1023, 1025, 2047, 2049, 4100}) widths.push_back(width);
   static const std::vector<int> heights =
       reduced_scale() ? std::vector<int>{3, 7, 8} : std::vector<int>{1, 3, 5, 7, 8, 12};

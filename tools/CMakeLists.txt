@@ -82,17 +82,22 @@ if(OpenCV_FOUND)
     target_link_libraries(opencv_compare PRIVATE fastcorner_imageio)
   endif()
   if(FASTCORNER_BUILD_TESTS AND NOT CMAKE_CROSSCOMPILING)
-    # It passes on a photograph for the dispatcher's kernel and scalar, by either reader...
-    add_test(NAME opencv_compare.identical COMMAND opencv_compare --kernels auto,scalar
-             ${PROJECT_SOURCE_DIR}/data/coffee.png)
-    set_tests_properties(opencv_compare.identical PROPERTIES PASS_REGULAR_EXPRESSION
-                         "\\| auto \\| [a-z0-9-]+ \\| 18 of 18 \\|.*Every case identical")
-    # ...and it can fail: OpenCV's 7_12 is wrong (docs/SPEC.md section 7); the list of the cases
-    # that differ is printed only then, with exit status 1
-    add_test(NAME opencv_compare.sees_differences COMMAND opencv_compare --kernels scalar
-             --pattern 7_12 ${PROJECT_SOURCE_DIR}/data/coffee.png)
-    set_tests_properties(opencv_compare.sees_differences PROPERTIES
-                         PASS_REGULAR_EXPRESSION "[0-9]+ cases differ")
+    # It passes (exit status 0) on a photograph for the dispatcher's kernel and scalar...
+    set(photo ${PROJECT_SOURCE_DIR}/data/coffee.png)
+    add_test(NAME opencv_compare.identical COMMAND opencv_compare --kernels auto,scalar ${photo})
+    set_tests_properties(opencv_compare.identical PROPERTIES FAIL_REGULAR_EXPRESSION "differ")
+    if(TARGET fastcorner_imageio)  # ...by fastcorner's reader too (other gray, the same verdict)
+      add_test(NAME opencv_compare.identical_by_fastcorners_reader
+               COMMAND opencv_compare --reader fastcorner --kernels auto,scalar ${photo})
+      set_tests_properties(opencv_compare.identical_by_fastcorners_reader PROPERTIES
+                           FAIL_REGULAR_EXPRESSION "differ")
+    endif()
+    # ...and it can fail: OpenCV's 7_12 is wrong (docs/SPEC.md section 7), so exit status 1
+    # with keypoints that differ (not a fastcorner error, which the tool counts as a
+    # difference too)
+    add_test(NAME opencv_compare.sees_differences COMMAND sh -c
+             "out=$(\"$0\" --kernels scalar --pattern 7_12 \"$1\"); [ $? -eq 1 ] && printf '%s\\n' \"$out\" | grep -Eq 'keypoint #[0-9]+: OpenCV|OpenCV found'"
+             $<TARGET_FILE:opencv_compare> ${photo})
   endif()
 else()
   message(STATUS "tools: OpenCV (core, features2d, imgcodecs) not found: opencv_compare is not built")

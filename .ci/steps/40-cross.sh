@@ -22,10 +22,13 @@ export FASTCORNER_TEST_SCALE=${FASTCORNER_TEST_SCALE:-0.05}
 # processes side by side (FASTCORNER_TEST_SHARD, tests/test_random_equivalence.cpp): half the
 # time on armv7, where one process took 215 s for neon.
 random_images() {
-  local dir out0 out1 pid0 pid1 status=0 scale=${5:-} scaled
+  local dir out0 out1 pid0 pid1 status=0 scale=${5:-} scaled count=10000
   dir=$(mktemp -d)
   scaled=(env -u FASTCORNER_TEST_SCALE)
-  [ -z "$scale" ] || scaled=(env FASTCORNER_TEST_SCALE="$scale")
+  if [ -n "$scale" ]; then
+    scaled=(env FASTCORNER_TEST_SCALE="$scale")
+    count=$(awk -v s="$scale" 'BEGIN { printf "%d", 10000 * s + 0.5 }')  # as the test rounds it
+  fi
   FASTCORNER_TEST_SHARD=0/2 "${scaled[@]}" "$1" -L "/usr/$2" \
     "$3/tests/test_random_equivalence" --gtest_filter="*/$4" >"$dir/0" 2>&1 &
   pid0=$!
@@ -37,13 +40,15 @@ random_images() {
   out0=$(cat "$dir/0") out1=$(cat "$dir/1")
   rm -rf "$dir"
   for out in "$out0" "$out1"; do
-    # scaled runs say so (FASTCORNER_TEST_SCALE: N images per pattern), full ones must not
+    # a scaled run says how many it ran (FASTCORNER_TEST_SCALE: N images per pattern), a full
+    # one must not say it was scaled
     [ "$status" -eq 0 ] && grep -Eq '\[  PASSED  \] [1-9][0-9]* tests?\.' <<<"$out" && ! grep -q SKIPPED <<<"$out" &&
       grep -q 'FASTCORNER_TEST_SHARD' <<<"$out" &&
-      { [ -n "$scale" ] || ! grep -q 'FASTCORNER_TEST_SCALE' <<<"$out"; } ||
-      { echo "$out0"; echo "$out1"; echo "40-cross: $4 did not pass or did not run in full on $2" >&2; exit 1; }
+      if [ -n "$scale" ]; then grep -q "FASTCORNER_TEST_SCALE: $count images per pattern" <<<"$out"
+      else ! grep -q 'FASTCORNER_TEST_SCALE' <<<"$out"; fi ||
+      { echo "$out0"; echo "$out1"; echo "40-cross: $4 did not pass, or not at $count images per pattern, on $2" >&2; exit 1; }
   done
-  echo "== 40-cross: $4 vs reference, $([ -n "$scale" ] && grep -o '[0-9]* images per pattern' <<<"$out0" || echo '10000 images per pattern') on $2 (two shards): passed"
+  echo "== 40-cross: $4 vs reference, $count images per pattern on $2 (two shards): passed"
 }
 
 # The dispatcher checks NEON alone (HWCAP_NEON on armv7, nothing on aarch64), so no NEON
