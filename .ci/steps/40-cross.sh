@@ -16,9 +16,9 @@ scripts/install-deps.sh core simd cross
 start=$(date +%s)
 export FASTCORNER_TEST_SCALE=${FASTCORNER_TEST_SCALE:-0.05}
 
-# random_images QEMU TRIPLE BUILD KERNEL [SCALE]: the kernel's randomised tests against
-# the reference at 10,000 images per pattern, or SCALE of that (every test of the suite for
-# the kernel must run and pass; none may skip). qemu runs one thread, so the images go to two
+# random_images QEMU TRIPLE BUILD KERNEL [SCALE]: the kernel's random images against the
+# reference at 10,000 per pattern, or SCALE of that (the suite has run the file's other,
+# unscaled tests of the kernel; this one must run and pass in both shards, and not skip). qemu runs one thread, so the images go to two
 # processes side by side (FASTCORNER_TEST_SHARD, tests/test_random_equivalence.cpp): half the
 # time on armv7, where one process took 215 s for neon.
 random_images() {
@@ -30,7 +30,7 @@ random_images() {
     count=$(awk -v s="$scale" 'BEGIN { printf "%d", 10000 * s + 0.5 }')  # as the test rounds it
   fi
   FASTCORNER_TEST_SHARD=0/2 "${scaled[@]}" "$1" -L "/usr/$2" \
-    "$3/tests/test_random_equivalence" --gtest_filter="*/$4" >"$dir/0" 2>&1 &
+    "$3/tests/test_random_equivalence" --gtest_filter="*MatchesReferenceOnRandomImages/$4" >"$dir/0" 2>&1 &
   pid0=$!
   FASTCORNER_TEST_SHARD=1/2 "${scaled[@]}" "$1" -L "/usr/$2" \
     "$3/tests/test_random_equivalence" --gtest_filter="*MatchesReferenceOnRandomImages/$4" >"$dir/1" 2>&1 &
