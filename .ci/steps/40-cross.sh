@@ -18,9 +18,10 @@ export FASTCORNER_TEST_SCALE=${FASTCORNER_TEST_SCALE:-0.05}
 
 # random_images QEMU TRIPLE BUILD KERNEL [SCALE]: the kernel's random images against the
 # reference at 10,000 per pattern, or SCALE of that (the suite has run the file's other,
-# unscaled tests of the kernel; this one must run and pass in both shards, and not skip). qemu runs one thread, so the images go to two
-# processes side by side (FASTCORNER_TEST_SHARD, tests/test_random_equivalence.cpp): half the
-# time on armv7, where one process took 215 s for neon.
+# unscaled tests of the kernel; this one must run and pass in both shards, and not skip).
+# qemu runs one thread, so the images go to two processes side by side
+# (FASTCORNER_TEST_SHARD, tests/test_random_equivalence.cpp): half the time on armv7, where
+# one process took 215 s for neon.
 random_images() {
   local dir out0 out1 pid0 pid1 status=0 scale=${5:-} scaled count=10000
   dir=$(mktemp -d)
