@@ -7,8 +7,8 @@
 //
 // Each image is read as OpenCV's own programs read it, cv::imread(IMREAD_GRAYSCALE) (the
 // default), or by fastcorner's reader (--reader fastcorner; its gray from colour differs
-// from OpenCV's, docs/cli.md, so the two readers give different pixels, never different
-// verdicts). Both detectors then get the same pixels. Cases: thresholds 1, 5, 10, 20, 40,
+// from OpenCV's, docs/cli.md, so the two readers give different pixels). Either way both
+// detectors get the same pixels. Cases: thresholds 1, 5, 10, 20, 40,
 // 80, 120, 200 and 254, with and without NMS (fastcorner: threshold score, strict NMS, or no
 // NMS); the keypoints must be the same points in the same order, and with NMS the same
 // responses. Kernels: every one this CPU runs (default), or those named; "auto" is the
