@@ -25,11 +25,12 @@
 #include <string>
 #include <vector>
 
+#include <memory>
+
 #include <opencv2/core.hpp>
-#include <opencv2/core/utility.hpp>
-#include <opencv2/features2d.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "bench/opencv_fast.hpp"
 #include "fastcorner/fastcorner.hpp"
 #if defined(FASTCORNER_TOOLS_HAVE_IMAGEIO)
 #include "cli/image_io.hpp"
@@ -78,34 +79,12 @@ std::vector<std::string> split(const std::string& list) {
   return out;
 }
 
-// The first difference between OpenCV's keypoints and fastcorner's, or "" when there is none.
-std::string first_difference(const std::vector<cv::KeyPoint>& cv_points,
-                             const std::vector<fastcorner::Keypoint>& ours, bool nms) {
-  char buf[200];
-  for (std::size_t i = 0; i < cv_points.size() && i < ours.size(); ++i) {
-    const int x = static_cast<int>(cv_points[i].pt.x), y = static_cast<int>(cv_points[i].pt.y);
-    const int response = static_cast<int>(cv_points[i].response);
-    if (x != ours[i].x || y != ours[i].y || (nms && response != ours[i].score)) {
-      std::snprintf(buf, sizeof buf, "keypoint #%zu: OpenCV (%d,%d,%d), fastcorner (%d,%d,%d)", i, x,
-                    y, response, ours[i].x, ours[i].y, ours[i].score);
-      return buf;
-    }
-  }
-  if (cv_points.size() != ours.size()) {
-    std::snprintf(buf, sizeof buf, "OpenCV found %zu keypoints, fastcorner %zu", cv_points.size(),
-                  ours.size());
-    return buf;
-  }
-  return "";
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   bool opencv_reader = true;
   std::vector<std::string> kernels, images;
   fastcorner::Pattern pattern = fastcorner::Pattern::p9_16;
-  int cv_type = cv::FastFeatureDetector::TYPE_9_16;
   const char* pattern_name = "9_16";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -119,11 +98,11 @@ int main(int argc, char** argv) {
     } else if (a == "--pattern" && i + 1 < argc) {
       const std::string p = argv[++i];
       if (p == "9_16") {
-        pattern = fastcorner::Pattern::p9_16, cv_type = cv::FastFeatureDetector::TYPE_9_16;
+        pattern = fastcorner::Pattern::p9_16;
       } else if (p == "7_12") {
-        pattern = fastcorner::Pattern::p7_12, cv_type = cv::FastFeatureDetector::TYPE_7_12;
+        pattern = fastcorner::Pattern::p7_12;
       } else if (p == "5_8") {
-        pattern = fastcorner::Pattern::p5_8, cv_type = cv::FastFeatureDetector::TYPE_5_8;
+        pattern = fastcorner::Pattern::p5_8;
       } else {
         return usage();
       }
@@ -158,7 +137,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  cv::setNumThreads(1);
+  fastcorner_bench::OpenCvFast::configure(true);  // one thread, OpenCV's default dispatch
 
   const int thresholds[] = {1, 5, 10, 20, 40, 80, 120, 200, 254};
   const int cases = 2 * static_cast<int>(sizeof thresholds / sizeof thresholds[0]);
@@ -180,12 +159,13 @@ int main(int argc, char** argv) {
     }
     const cv::Mat& img = gray.pixels;
     const fastcorner::ImageView view{img.data, img.cols, img.rows, static_cast<std::ptrdiff_t>(img.step)};
-    // OpenCV's keypoints per case, computed once for all kernels
-    std::vector<std::vector<cv::KeyPoint>> expected;
+    // OpenCV's keypoints per case (the harness's wrapper, bench/opencv_fast.hpp), computed
+    // once for all kernels
+    std::vector<std::unique_ptr<fastcorner_bench::OpenCvFast>> expected;
     for (int nms = 1; nms >= 0; --nms)
       for (int t : thresholds) {
-        expected.emplace_back();
-        cv::FAST(img, expected.back(), t, nms == 1, static_cast<cv::FastFeatureDetector::DetectorType>(cv_type));
+        expected.push_back(std::make_unique<fastcorner_bench::OpenCvFast>());
+        expected.back()->detect(view, t, nms == 1, pattern);
       }
     for (const std::string& kernel : kernels) {
       int identical = 0;
@@ -202,14 +182,15 @@ int main(int argc, char** argv) {
           std::vector<fastcorner::Keypoint> ours;
           const fastcorner::Result r = detector.detect(view, o, ours);
           std::string why;
+          bool same = false;
           if (!r.ok()) {
             why = std::string("fastcorner: ") + r.message;
           } else {
             ran = r.kernel;
-            why = first_difference(expected[c], ours, nms == 1);
+            same = expected[c]->same_as(ours, nms == 1, why);
           }
           if (nms && t == 20) at_20 = ours.size();
-          if (why.empty()) {
+          if (same) {
             ++identical;
           } else {
             differences.push_back(path + ", " + kernel + ", t = " + std::to_string(t) +
