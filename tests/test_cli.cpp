@@ -24,6 +24,7 @@
 
 #include "fastcorner/fastcorner.hpp"
 #include "image_io.hpp"
+#include "spec/spec_support.hpp"
 
 extern char** environ;
 
@@ -449,12 +450,7 @@ TEST_F(Cli, JsonNamesTheKernelAndTheImage) {
   ASSERT_EQ(by_auto.status, 0) << by_auto.err;
   EXPECT_NE(by_auto.out.find(std::string("\"kernel\": \"") + d.active_kernel + "\""), std::string::npos)
       << by_auto.out.substr(0, 400);
-  bool hwy_runs = false;
-  for (std::size_t i = 0; i < fastcorner::kernel_count(); ++i) {
-    const fastcorner::KernelInfo k = fastcorner::kernel_info(i);
-    hwy_runs = hwy_runs || (std::strcmp(k.name, "hwy") == 0 && k.compiled && k.supported);
-  }
-  if (hwy_runs) {
+  if (spec::kernel_usable("hwy")) {
     Outcome by_hwy = run({"detect", kPhoto, "--format", "json", "--kernel", "hwy", "--quiet"});
     ASSERT_EQ(by_hwy.status, 0) << by_hwy.err;
     EXPECT_NE(by_hwy.out.find("\"kernel\": \"hwy-"), std::string::npos) << by_hwy.out.substr(0, 400);
