@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <cstring>
 #include <new>
+#include <utility>
 
 #include "stb_codec.hpp"
 
@@ -601,8 +602,10 @@ bool GrayImage::allocate(int new_width, int new_height, std::string& error) noex
   return true;
 }
 
-bool decode_gray(const std::uint8_t* bytes, std::size_t size, GrayImage& out,
-                 std::string& error) noexcept {
+namespace {
+
+bool decode_into_empty(const std::uint8_t* bytes, std::size_t size, GrayImage& out,
+                       std::string& error) {
   if (!bytes || size == 0) {
     error = "empty file";
     return false;
@@ -622,6 +625,19 @@ bool decode_gray(const std::uint8_t* bytes, std::size_t size, GrayImage& out,
       return false;
     default: return decode_with_stb(bytes, size, format, out, error);
   }
+}
+
+}  // namespace
+
+// Decoded into an image of its own and moved into `out` only on success, so that a file
+// that fails leaves the caller's image as it was (a reader that reuses one image keeps its
+// last good frame).
+bool decode_gray(const std::uint8_t* bytes, std::size_t size, GrayImage& out,
+                 std::string& error) noexcept {
+  GrayImage decoded;
+  if (!decode_into_empty(bytes, size, decoded, error)) return false;
+  out = std::move(decoded);
+  return true;
 }
 
 bool load_gray(const std::string& path, GrayImage& out, std::string& error) noexcept {

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -19,6 +20,15 @@
 #include <vector>
 
 #include "image_io.hpp"
+#include "support/allocation_hook.hpp"
+
+namespace {
+std::atomic<std::size_t> g_refuse_above{0};  // 0: none; else allocations above it fail
+}  // namespace
+bool fctest::allocation_refused(std::size_t size) {
+  const std::size_t limit = g_refuse_above.load(std::memory_order_relaxed);
+  return limit != 0 && size > limit;
+}
 
 namespace {
 
@@ -428,6 +438,59 @@ TEST_F(ImageIo, DecodeFromMemory) {
       << error;
   EXPECT_EQ(image.data()[1], 'y');
   EXPECT_FALSE(fastcorner::io::decode_gray(nullptr, 0, image, error));
+}
+
+// A file that fails leaves the caller's image as it was, pixels included, whichever check
+// refuses it: the sniffing, a header, the size limit, or stb_image while decoding.
+TEST_F(ImageIo, FailureLeavesTheImageAsItWas) {
+  const std::string png = read_file(std::string(FASTCORNER_DATA_DIR) + "/camera.png");
+  ASSERT_GT(png.size(), 10000u);
+  const std::string good = "P5 3 2 255\nabcdef";
+  GrayImage image;
+  std::string error;
+  ASSERT_TRUE(fastcorner::io::decode_gray(reinterpret_cast<const std::uint8_t*>(good.data()), good.size(),
+                                          image, error))
+      << error;
+  const std::uint8_t* const pixels = image.data();
+  const struct {
+    const char* what;
+    std::string bytes;
+  } failing[] = {
+      {"empty", ""},
+      {"wrong magic", "GIF89a"},
+      {"truncated PGM", "P5 4 4 255\nabc"},
+      {"huge PGM", "P5 100000 100000 255\n"},
+      {"16-bit PPM", "P6 1 1 65535\n012345"},
+      {"PNG cut by stb", png.substr(0, png.size() / 3)},
+      {"PNG too large", png_header_only(100000, 100000)},
+  };
+  for (const auto& f : failing) {
+    error.clear();
+    EXPECT_FALSE(fastcorner::io::decode_gray(reinterpret_cast<const std::uint8_t*>(f.bytes.data()),
+                                             f.bytes.size(), image, error))
+        << f.what;
+    EXPECT_FALSE(error.empty()) << f.what;
+    ASSERT_EQ(image.data(), pixels) << f.what;
+    ASSERT_EQ(image.width, 3) << f.what;
+    ASSERT_EQ(image.height, 2) << f.what;
+    EXPECT_EQ(std::string(reinterpret_cast<const char*>(image.data()), 6), "abcdef") << f.what;
+  }
+  EXPECT_FALSE(fastcorner::io::load_gray(write("cut.png", png.substr(0, png.size() / 3)), image, error));
+  EXPECT_EQ(image.data(), pixels);
+  // no memory for the new pixels: of PGM, and of a PNG (which stb decodes first)
+  const std::string pgm = "P5 64 64 255\n" + std::string(64 * 64, 'z');
+  for (const std::string* bytes : {&pgm, &png}) {
+    g_refuse_above = 4000;
+    error.clear();
+    const bool decoded = fastcorner::io::decode_gray(reinterpret_cast<const std::uint8_t*>(bytes->data()),
+                                                     bytes->size(), image, error);
+    g_refuse_above = 0;
+    EXPECT_FALSE(decoded);
+    EXPECT_NE(error.find("out of memory"), std::string::npos) << error;
+    ASSERT_EQ(image.data(), pixels);
+    ASSERT_EQ(image.width, 3);
+    EXPECT_EQ(std::string(reinterpret_cast<const char*>(image.data()), 6), "abcdef");
+  }
 }
 
 // A replaced file keeps its permission bits, a link keeps pointing at the file it named (the

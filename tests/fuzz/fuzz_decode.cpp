@@ -3,7 +3,8 @@
 // parser, and its checks of PNG, JPEG and BMP files before stb_image decodes them) on
 // arbitrary bytes, under AddressSanitizer and UBSan (tests/fuzz/build.sh). Whatever the
 // bytes, it must return, and:
-// - on failure, give a reason and leave no image behind (nothing half-decoded escapes);
+// - on failure, give a reason and leave the caller's image as it was (it starts from one
+//   that holds pixels; nothing half-decoded escapes);
 // - on success, give an image of a valid size within kMaxPixels whose every pixel can be
 //   read (ASan checks the reads), and no reason.
 // A binary PGM that decodes is also checked against the bytes: its pixels must be a run of
@@ -30,11 +31,15 @@ volatile unsigned sink;  // every pixel is read into it, so ASan sees each read
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   fastcorner::io::GrayImage image;
   std::string error;
+  if (!image.allocate(3, 1, error)) fail("no 3x1 image to start from");
+  image.data()[0] = 'a', image.data()[1] = 'b', image.data()[2] = 'c';
+  const std::uint8_t* const before = image.data();
   const bool ok = fastcorner::io::decode_gray(data, size, image, error);
   if (!ok) {
     if (error.empty()) fail("failed without a reason");
-    if (image.data() != nullptr || image.width != 0 || image.height != 0)
-      fail("failed but left an image behind");
+    if (image.data() != before || image.width != 3 || image.height != 1 || image.data()[0] != 'a' ||
+        image.data()[1] != 'b' || image.data()[2] != 'c')
+      fail("failed and changed the caller's image");
     return 0;
   }
   if (!error.empty()) fail("succeeded with a reason");
