@@ -572,7 +572,7 @@ bool encode_and_stage_png(StagedFile& file, const std::string& path, const std::
   std::uint8_t* encoded = stb::encode_png(pixels, width, height, stride, channels, encoded_size, error);
   if (!encoded) return false;
   bool ok = file.stage(path, encoded, encoded_size, error);
-  std::free(encoded);
+  stb::release(encoded);
   return ok;
 }
 

@@ -1,4 +1,4 @@
-# fastcorner_add_kernel(NAME <name> [FLAGS <flags>...] SOURCES <files>...)
+# fastcorner_add_kernel(NAME <name> [FLAGS <flags>...] [DEFINES <definitions>...] SOURCES <files>...)
 #
 # Builds the files of one kernel family as an OBJECT library with its own instruction-set
 # flags (never global ones), without LTO (which would merge per-file flags: docs/STYLE.md,
@@ -7,11 +7,13 @@
 include(CheckCXXSourceCompiles)
 include(CMakePushCheckState)
 
-define_property(GLOBAL PROPERTY FASTCORNER_KERNEL_TARGETS BRIEF_DOCS "kernel object libs" FULL_DOCS "x")
-define_property(GLOBAL PROPERTY FASTCORNER_KERNEL_DEFINES BRIEF_DOCS "kernel defines" FULL_DOCS "x")
+define_property(GLOBAL PROPERTY FASTCORNER_KERNEL_TARGETS BRIEF_DOCS "kernel object libraries"
+  FULL_DOCS "The OBJECT library of each kernel compiled in, whose objects go into libfastcorner.a")
+define_property(GLOBAL PROPERTY FASTCORNER_KERNEL_DEFINES BRIEF_DOCS "kernel definitions"
+  FULL_DOCS "FASTCORNER_WITH_<NAME> for each kernel compiled in, for the dispatcher and the tests")
 
 function(fastcorner_add_kernel)
-  cmake_parse_arguments(K "" "NAME" "FLAGS;SOURCES;DEFINES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(K "" "NAME" "FLAGS;SOURCES;DEFINES" ${ARGN})
   set(target fastcorner_kernel_${K_NAME})
   # Each source is compiled through a one-line file named after the kernel, so that every
   # member of libfastcorner.a has a name of its own: the xsimd kernels reuse the hand-written
@@ -39,9 +41,6 @@ function(fastcorner_add_kernel)
   endif()
   target_compile_definitions(${target} PRIVATE ${K_DEFINES})
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR})
-  if(K_LIBRARIES)
-    target_link_libraries(${target} PRIVATE ${K_LIBRARIES})
-  endif()
   set_property(GLOBAL APPEND PROPERTY FASTCORNER_KERNEL_TARGETS ${target})
   string(TOUPPER ${K_NAME} upper)
   string(REPLACE "-" "_" upper ${upper})

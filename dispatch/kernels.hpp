@@ -1,5 +1,6 @@
-// Entry points of the kernels, one per instruction set, each in its own namespace.
-// Only declarations: the definitions live in the ISA object libraries.
+// Entry points of the kernels and of the wide NMS rules, one namespace per instruction set.
+// Only declarations: the definitions live in the ISA object libraries (strict_nms, which
+// picks among the rules, in dispatch/registry.cpp).
 #ifndef FASTCORNER_DISPATCH_KERNELS_HPP
 #define FASTCORNER_DISPATCH_KERNELS_HPP
 

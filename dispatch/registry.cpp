@@ -283,7 +283,7 @@ StrictNms strict_nms() noexcept {
 // FASTCORNER_KERNEL, copied when the choice is made: the environment's storage may change
 // or go later (setenv, putenv of a caller's buffer), and the choice reports what it was made
 // from. A value longer than the copy is cut and ends in "...", so it names no kernel.
-const char* copy_of_kernel_variable() {
+static const char* copy_of_kernel_variable() {
   static char copy[64];
   const char* value = std::getenv("FASTCORNER_KERNEL");
   if (value == nullptr) return nullptr;

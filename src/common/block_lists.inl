@@ -1,6 +1,6 @@
 // The row driver of the NEON, xsimd and Highway kernels: the three stages of a row over
 // branch-free lists of blocks. (The hand-written x86 kernels have their own, with an aligned
-// grid for stage 1 and pieces for stages 2 and 3: src/x86/segment_test_blocks.inl.)
+// grid for stage 1: src/x86/segment_test_blocks.inl.)
 //
 // Textually included by each kernel INSIDE its own namespace (an anonymous one, or Highway's
 // per-target HWY_NAMESPACE), after it has defined a row window (its `ahead`, set from

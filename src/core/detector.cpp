@@ -77,33 +77,6 @@ struct ListSink {
 
 }  // namespace
 
-const KernelEntry* resolve_kernel(const char* name, const CpuFeatures& features,
-                                  Check& error) noexcept {
-  if (name == nullptr || std::strcmp(name, "auto") == 0) return auto_choice().kernel;
-  const KernelEntry* k = find_kernel(name);
-  if (k == nullptr) {
-    error = {Status::unknown_kernel, "no kernel has this name (see fastcorner kernels)"};
-    return nullptr;
-  }
-  if (k->classify == nullptr) {
-    error = {Status::kernel_unavailable, "this kernel is not compiled into this build"};
-    return nullptr;
-  }
-  if (!k->supported(features)) {
-    error = {Status::kernel_unavailable, "this CPU cannot run this kernel"};
-    return nullptr;
-  }
-  return concrete_kernel(k, features);
-}
-
-const KernelEntry* validate_call(const ImageView& image, const Options& options,
-                                 Check& check) noexcept {
-  check = validate_image(image);
-  if (check.status == Status::ok) check = validate_options(options);
-  if (check.status != Status::ok) return nullptr;
-  return resolve_kernel(options.kernel, cpu_features(), check);
-}
-
 // Each buffer is replaced only once its larger successor exists: a frame too large for the
 // memory leaves the detector with the buffers it had, so the next ordinary frame still needs
 // no allocation.

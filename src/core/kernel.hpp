@@ -1,4 +1,5 @@
-// The one interface every kernel implements (scalar, SSE2, AVX2, NEON, xsimd, Highway).
+// The one interface every kernel implements (reference, scalar, tree, SSE2, AVX2, AVX-512,
+// NEON, xsimd, Highway).
 //
 // A kernel classifies a band of rows: for every tested pixel it writes the pixel's
 // "strength" M, the largest, over both polarities and all arcs of n contiguous ring

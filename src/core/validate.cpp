@@ -1,8 +1,10 @@
 #include "validate.hpp"
 
 #include <cstdint>
+#include <cstring>
 #include <limits>
 
+#include "../../dispatch/registry.hpp"
 #include "detector_impl.hpp"
 #include "patterns.hpp"
 
@@ -24,7 +26,8 @@ Check validate_image(const ImageView& image) noexcept {
       return {Status::size_overflow, "image stride * height overflows the address space"};
   }
   // The detector's rows are padded to 64 pixels and its x loops, in int, step past the width
-  // by up to a span of the NMS (kSuppressSpan, 2048) or a chunk of a kernel's blocks (4096);
+  // by up to a span of the NMS (kSuppressSpan, 2048) or a chunk of a kernel's blocks (8192:
+  // 128 blocks of 64 pixels in the portable AVX-512 kernels, src/common/block_lists.inl);
   // its working rows (kMapRows of bytes and 16-bit scores) must be addressable, which on a
   // 32-bit system bounds the width at about 37 million pixels.
   if (image.width > std::numeric_limits<int>::max() - 8192)
@@ -52,6 +55,34 @@ Check validate_options(const Options& o) noexcept {
     return {Status::invalid_options, "score none needs nms none: suppression compares scores"};
   if (o.threads < 0) return {Status::invalid_options, "threads must be >= 0"};
   return {Status::ok, ""};
+}
+
+
+const KernelEntry* resolve_kernel(const char* name, const CpuFeatures& features,
+                                  Check& error) noexcept {
+  if (name == nullptr || std::strcmp(name, "auto") == 0) return auto_choice().kernel;
+  const KernelEntry* k = find_kernel(name);
+  if (k == nullptr) {
+    error = {Status::unknown_kernel, "no kernel has this name (see fastcorner kernels)"};
+    return nullptr;
+  }
+  if (k->classify == nullptr) {
+    error = {Status::kernel_unavailable, "this kernel is not compiled into this build"};
+    return nullptr;
+  }
+  if (!k->supported(features)) {
+    error = {Status::kernel_unavailable, "this CPU cannot run this kernel"};
+    return nullptr;
+  }
+  return concrete_kernel(k, features);
+}
+
+const KernelEntry* validate_call(const ImageView& image, const Options& options,
+                                 Check& check) noexcept {
+  check = validate_image(image);
+  if (check.status == Status::ok) check = validate_options(options);
+  if (check.status != Status::ok) return nullptr;
+  return resolve_kernel(options.kernel, cpu_features(), check);
 }
 
 }  // namespace detail

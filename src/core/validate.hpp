@@ -1,4 +1,5 @@
-// Input and option checks of docs/SPEC.md section 1, done once before any kernel runs.
+// Input, option and kernel-name checks (docs/SPEC.md section 1), done once before any kernel
+// runs.
 #ifndef FASTCORNER_SRC_CORE_VALIDATE_HPP
 #define FASTCORNER_SRC_CORE_VALIDATE_HPP
 
@@ -18,7 +19,7 @@ Check validate_options(const Options& options) noexcept;
 struct KernelEntry;
 struct CpuFeatures;
 // Everything a detection call checks before it runs: the image, the options, and the kernel
-// they name (defined in detector.cpp). Returns the kernel, or nullptr with `check` set.
+// they name. Returns the kernel, or nullptr with `check` set.
 const KernelEntry* validate_call(const ImageView& image, const Options& options,
                                  Check& check) noexcept;
 // The kernel an Options::kernel name picks on a CPU with `features`: "auto" (or nullptr) is

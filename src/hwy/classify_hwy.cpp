@@ -11,7 +11,7 @@
 // like: arc reductions on the raw ring bytes with the threshold applied after them
 // (saturating subtraction is monotone), runs of even length at even ring indices extended
 // by their neighbours, three stages over branch-free lists of blocks (cardinal pre-test,
-// opposite pairs per polarity, exact strength per polarity), ring pixels addressed from seven
+// opposite pairs, exact strength with each lane in its own polarity), ring pixels addressed from seven
 // row pointers with compile-time dx. Rows narrower than a block are classified in a scratch
 // one block wide (src/core/narrow_band.hpp); the last block of a row is shifted back to end
 // at width - radius, so every read stays inside the view.
@@ -23,6 +23,7 @@
 #include "../common/arc_walk.hpp"
 #include "../core/kernel.hpp"
 #include "../core/narrow_band.hpp"
+#include "../../dispatch/kernels.hpp"  // the entry point this file defines
 
 #if !defined(FASTCORNER_HWY_ENTRY) || !defined(FASTCORNER_HWY_EXPECTED_TARGET)
 #error "built by src/hwy/CMakeLists.txt, which names the target"

@@ -25,5 +25,5 @@ fastcorner_probe(FASTCORNER_NEON_COMPILES FLAGS ${neon_flags} CODE "
 if(FASTCORNER_NEON_COMPILES)
   fastcorner_add_kernel(NAME neon FLAGS ${neon_flags} SOURCES classify_neon.cpp)
 else()
-  message(STATUS "fastcorner: the compiler cannot build NEON code here; neon kernel skipped")
+  message(WARNING "fastcorner: the compiler cannot build NEON code; the neon kernel is left out")
 endif()

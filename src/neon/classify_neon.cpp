@@ -7,11 +7,11 @@
 //   1. the cardinal pre-test on ring pixels 0, N/4, N/2, 3N/4: an arc of n > N/2 contiguous
 //      pixels holds one pixel of each opposite pair, and for 12_16 three of the four; every
 //      block's index is written to the candidate list, the count advanced by the result;
-//   2. on the candidates, the opposite-pairs test per polarity: N/2 contiguous ring pixels
-//      hold one of each pair (k, k + N/2), and an arc of n > N/2 both ends of one pair; it
-//      fills a bright list and a dark list the same way;
-//   3. the exact strength of each polarity on its list. Bright stores, dark keeps the max;
-//      the row was zeroed first, so a block no list holds stays 0.
+//   2. on the candidates, the opposite-pairs test: N/2 contiguous ring pixels hold one of
+//      each pair (k, k + N/2), and an arc of n > N/2 both ends of one pair; one list of the
+//      blocks with a candidate of either polarity, with each lane's polarity;
+//   3. each listed block's exact strength, each lane in its own polarity; the row was
+//      zeroed first, so a block no list holds stays 0.
 // Stages 1 and 2 threshold after min/max reductions of the raw ring bytes (saturating
 // arithmetic is monotone): "key > p + t" is vqsubq_u8(key, vqaddq_u8(p, t)) != 0.
 //
@@ -140,9 +140,6 @@ FASTCORNER_NEON_INLINE uint8x16_t best_arc_min(const uint8x16_t* diff) {
   return best;
 }
 
-// Stage 3, the exact strength of the block at x, each lane in the polarity stage 2 left it,
-// kept where it is > t: the differences are p - x_k, with p and x_k inverted (255 - v) in the
-// lanes that are not dark candidates, where that is x_k - p.
 // The non-zero lanes of v, bit i for lane i (the NMS's marks): a bit per lane, then pairwise
 // adds fold the 16 bytes into two (NEON has no movemask; vpadd is in both A32 and A64).
 FASTCORNER_NEON_INLINE std::uint64_t nonzero_lanes(uint8x16_t v) {
@@ -154,7 +151,10 @@ FASTCORNER_NEON_INLINE std::uint64_t nonzero_lanes(uint8x16_t v) {
   return vget_lane_u8(folded, 0) | static_cast<std::uint64_t>(vget_lane_u8(folded, 1)) << 8;
 }
 
-// Returns the lanes it stored non-zero (block_lists.inl).
+// Stage 3, the exact strength of the block at x, each lane in the polarity stage 2 left it,
+// kept where it is > t: the differences are p - x_k, with p and x_k inverted (255 - v) in the
+// lanes that are not dark candidates, where that is x_k - p. Returns the lanes it stored
+// non-zero (block_lists.inl).
 template <int N, int kArc>
 FASTCORNER_NEON_INLINE std::uint64_t lane_polarity_block(const RowWindow<N>& w, int x, uint8x16_t t,
                                                          const std::uint8_t* not_dark,

@@ -569,7 +569,7 @@ __attribute__((always_inline)) inline void classify_row(const RowWindow<N>& w, i
 //      in registers; the candidates that do not fit start the next line. (A compress per
 //      vector costs two cycles, and a store at the candidate count splits a cache line:
 //      kernel-ab 0.92 of that.)
-//   C. a full line goes through the exact strength of both polarities at once, from the
+//   C. a full line goes through the exact strength, each lane in its own polarity, from the
 //      registers, and only its 64 strengths are stored; the last, partial line of the chunk
 //      likewise. (Staging the lines in memory for a pass per chunk of 16 blocks, as before,
 //      cost a partial step per kilobyte of row and 17 stores and loads per line: 0.82.)

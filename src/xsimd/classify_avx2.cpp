@@ -1,4 +1,5 @@
 // The xsimd kernel instantiated for x86 AVX2 (this file alone is built with its flags).
+#include "../../dispatch/kernels.hpp"  // the entry point this file defines
 #include "classify_xsimd.hpp"
 
 namespace fastcorner {

@@ -1,5 +1,6 @@
 // The xsimd kernel instantiated for ARM NEON: xsimd's neon64 on AArch64, neon on ARMv7
 // (this file alone is built with -mfpu=neon there).
+#include "../../dispatch/kernels.hpp"  // the entry point this file defines
 #include "classify_xsimd.hpp"
 
 namespace fastcorner {

@@ -11,8 +11,8 @@
 //   fours, eights), each extended by its neighbours to the arcs of length n around it.
 // - Three stages over lists of blocks, with no branch per block: a test on the cardinal
 //   pixels 0, N/4, N/2, 3N/4 (an arc of n > N/2 holds one of each opposite pair; 12_16 three
-//   of the four), then one on the N/2 opposite pairs per polarity, then the exact strength
-//   of each polarity that passed.
+//   of the four), then one on the N/2 opposite pairs (a candidate of either polarity, and
+//   each lane's polarity), then the exact strength, each lane in its own polarity.
 // - Ring pixels are addressed as row pointer + x + dx with compile-time dx: seven row
 //   pointers fit in registers, sixteen run-time offsets do not.
 //
