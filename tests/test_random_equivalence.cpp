@@ -4,7 +4,9 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "src/core/circles.hpp"
 #include "support/test_images.hpp"
@@ -47,6 +49,19 @@ Shard test_shard() {
   return s;
 }
 
+// FASTCORNER_TEST_ALSO=k1,k2,...: kernels that MatchesReferenceOnRandomImages holds against
+// the same reference keypoints as its own, image by image. Under qemu the reference is
+// nearly all of the time (88% natively, perf), so the ARM CI runs the three NEON kernels'
+// 10,000 images per pattern as one run of neon with the other two here (docs/cross.md).
+std::vector<std::string> also_kernels() {
+  std::vector<std::string> names;
+  const char* env = std::getenv("FASTCORNER_TEST_ALSO");
+  std::stringstream list(env != nullptr ? env : "");
+  for (std::string name; std::getline(list, name, ',');)
+    if (!name.empty()) names.push_back(name);
+  return names;
+}
+
 class KernelEquivalence : public ::testing::TestWithParam<std::string> {};
 
 bool same(const std::vector<Keypoint>& a, const std::vector<Keypoint>& b, std::string* why) {
@@ -77,21 +92,30 @@ std::string skip_reason(const std::string& kernel) {
   return "no kernel is named " + kernel;
 }
 
-// Detects with `kernel` and with the reference (options o otherwise) and compares.
+// Detects with the reference and with each of `kernels` (options o otherwise) and compares.
+::testing::AssertionResult matches_reference(fastcorner::Detector& det_kernel,
+                                             fastcorner::Detector& det_ref,
+                                             const fctest::OwnedImage& img, fastcorner::Options o,
+                                             const std::vector<std::string>& kernels) {
+  std::vector<Keypoint> got, want;
+  o.kernel = "reference";
+  const fastcorner::Result rr = det_ref.detect(img.view(), o, want);
+  if (!rr.ok()) return ::testing::AssertionFailure() << "reference: " << rr.message;
+  for (const std::string& kernel : kernels) {
+    o.kernel = kernel.c_str();
+    const fastcorner::Result rk = det_kernel.detect(img.view(), o, got);
+    if (!rk.ok()) return ::testing::AssertionFailure() << kernel << ": " << rk.message;
+    std::string why;
+    if (!same(got, want, &why))
+      return ::testing::AssertionFailure() << kernel << " differs from reference: " << why;
+  }
+  return ::testing::AssertionSuccess();
+}
 ::testing::AssertionResult matches_reference(fastcorner::Detector& det_kernel,
                                              fastcorner::Detector& det_ref,
                                              const fctest::OwnedImage& img, fastcorner::Options o,
                                              const std::string& kernel) {
-  std::vector<Keypoint> got, want;
-  o.kernel = kernel.c_str();
-  const fastcorner::Result rk = det_kernel.detect(img.view(), o, got);
-  o.kernel = "reference";
-  const fastcorner::Result rr = det_ref.detect(img.view(), o, want);
-  if (!rk.ok() || !rr.ok()) return ::testing::AssertionFailure() << rk.message << rr.message;
-  std::string why;
-  if (!same(got, want, &why))
-    return ::testing::AssertionFailure() << kernel << " differs from reference: " << why;
-  return ::testing::AssertionSuccess();
+  return matches_reference(det_kernel, det_ref, img, o, std::vector<std::string>{kernel});
 }
 
 TEST_P(KernelEquivalence, MatchesReferenceOnRandomImages) {
@@ -99,6 +123,13 @@ TEST_P(KernelEquivalence, MatchesReferenceOnRandomImages) {
   const std::string skip = skip_reason(kernel);
   if (!skip.empty()) GTEST_SKIP() << skip;
 
+  std::vector<std::string> kernels{kernel};
+  for (const std::string& also : also_kernels()) {
+    const std::string why = skip_reason(also);
+    ASSERT_TRUE(why.empty()) << "FASTCORNER_TEST_ALSO names " << also << ": " << why;
+    std::printf("FASTCORNER_TEST_ALSO: %s too, against the same reference keypoints\n", also.c_str());
+    kernels.push_back(also);
+  }
   const int kImagesPerPattern = images_per_pattern();
   if (kImagesPerPattern != 10000)
     std::printf("FASTCORNER_TEST_SCALE: %d images per pattern instead of 10000\n", kImagesPerPattern);
@@ -133,7 +164,7 @@ TEST_P(KernelEquivalence, MatchesReferenceOnRandomImages) {
       fastcorner::Options o = combos[u(rng) % combos.size()];
       o.pattern = static_cast<fastcorner::Pattern>(pattern);
       if (o.comparison == fastcorner::Comparison::inclusive && o.threshold == 0) o.threshold = 1;
-      ASSERT_TRUE(matches_reference(det_kernel, det_ref, img, o, kernel))
+      ASSERT_TRUE(matches_reference(det_kernel, det_ref, img, o, kernels))
           << "seed=" << seed << " " << w << "x" << h << " stride=" << stride
           << " offset=" << offset << " content=" << fctest::content_name(content) << " "
           << fctest::describe(o);

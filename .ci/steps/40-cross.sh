@@ -6,34 +6,29 @@
 # Budget: emulation is ~10x slower than native, so the suite runs with
 # FASTCORNER_TEST_SCALE=0.05 (500 random images per pattern and kernel instead of 10,000;
 # every x86 kernel gets the full count in the native CI run). The three NEON kernels, which
-# only these runs can test, then get more: neon, xsimd-neon and hwy-neon the full 10,000 per
-# pattern on aarch64 (about 23 s a shard each), and on armv7, where a shard takes 86 to 100 s,
-# neon the full count and the two portable ones 2,500 (their source is the one template that
-# the x86 runs test at the full count).
+# only these runs can test, then get the full 10,000 per pattern, all three on each image in
+# one run (random_images below).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 scripts/install-deps.sh core simd cross
 start=$(date +%s)
 export FASTCORNER_TEST_SCALE=${FASTCORNER_TEST_SCALE:-0.05}
 
-# random_images QEMU TRIPLE BUILD KERNEL [SCALE]: the kernel's random images against the
-# reference at 10,000 per pattern, or SCALE of that (the suite has run the file's other,
-# unscaled tests of the kernel; this one must run and pass in both shards, and not skip).
-# qemu runs one thread, so the images go to two processes side by side
-# (FASTCORNER_TEST_SHARD, tests/test_random_equivalence.cpp): half the time on armv7, where
-# one process took 215 s for neon.
+# random_images QEMU TRIPLE BUILD KERNEL ALSO: the kernel's random images against the
+# reference at the full 10,000 per pattern, and the kernels ALSO names (a comma-separated
+# list) against the same reference keypoints image by image (FASTCORNER_TEST_ALSO,
+# tests/test_random_equivalence.cpp). The reference is nearly all of a run's time, so three
+# kernels cost little more than one. The suite has run the file's other, unscaled tests of
+# each kernel; this one must run and pass in both shards, and not skip. qemu runs one
+# thread, so the images go to two processes side by side (FASTCORNER_TEST_SHARD): half the
+# time on armv7, where one process took 215 s for neon alone.
 random_images() {
-  local dir out0 out1 pid0 pid1 status=0 scale=${5:-} scaled count=10000
+  local dir out0 out1 pid0 pid1 status=0 also
   dir=$(mktemp -d)
-  scaled=(env -u FASTCORNER_TEST_SCALE)
-  if [ -n "$scale" ]; then
-    scaled=(env FASTCORNER_TEST_SCALE="$scale")
-    count=$(awk -v s="$scale" 'BEGIN { printf "%d", 10000 * s + 0.5 }')  # as the test rounds it
-  fi
-  FASTCORNER_TEST_SHARD=0/2 "${scaled[@]}" "$1" -L "/usr/$2" \
+  FASTCORNER_TEST_SHARD=0/2 FASTCORNER_TEST_ALSO="$5" env -u FASTCORNER_TEST_SCALE "$1" -L "/usr/$2" \
     "$3/tests/test_random_equivalence" --gtest_filter="*MatchesReferenceOnRandomImages/$4" >"$dir/0" 2>&1 &
   pid0=$!
-  FASTCORNER_TEST_SHARD=1/2 "${scaled[@]}" "$1" -L "/usr/$2" \
+  FASTCORNER_TEST_SHARD=1/2 FASTCORNER_TEST_ALSO="$5" env -u FASTCORNER_TEST_SCALE "$1" -L "/usr/$2" \
     "$3/tests/test_random_equivalence" --gtest_filter="*MatchesReferenceOnRandomImages/$4" >"$dir/1" 2>&1 &
   pid1=$!
   wait "$pid0" || status=1
@@ -41,15 +36,16 @@ random_images() {
   out0=$(cat "$dir/0") out1=$(cat "$dir/1")
   rm -rf "$dir"
   for out in "$out0" "$out1"; do
-    # a scaled run says how many it ran (FASTCORNER_TEST_SCALE: N images per pattern), a full
-    # one must not say it was scaled
+    # each shard ran, passed, was not scaled, and took every kernel of ALSO
     [ "$status" -eq 0 ] && grep -Eq '\[  PASSED  \] [1-9][0-9]* tests?\.' <<<"$out" && ! grep -q SKIPPED <<<"$out" &&
-      grep -q 'FASTCORNER_TEST_SHARD' <<<"$out" &&
-      if [ -n "$scale" ]; then grep -q "FASTCORNER_TEST_SCALE: $count images per pattern" <<<"$out"
-      else ! grep -q 'FASTCORNER_TEST_SCALE' <<<"$out"; fi ||
-      { echo "$out0"; echo "$out1"; echo "40-cross: $4 did not pass, or not at $count images per pattern, on $2" >&2; exit 1; }
+      grep -q 'FASTCORNER_TEST_SHARD' <<<"$out" && ! grep -q 'FASTCORNER_TEST_SCALE' <<<"$out" ||
+      { echo "$out0"; echo "$out1"; echo "40-cross: $4 did not pass at 10,000 images per pattern on $2" >&2; exit 1; }
+    for also in ${5//,/ }; do
+      grep -q "FASTCORNER_TEST_ALSO: $also too" <<<"$out" ||
+        { echo "$out"; echo "40-cross: $also was not run beside $4 on $2" >&2; exit 1; }
+    done
   done
-  echo "== 40-cross: $4 vs reference, $count images per pattern on $2 (two shards): passed"
+  echo "== 40-cross: $4 and $5 vs reference, 10,000 images per pattern on $2 (two shards): passed"
 }
 
 # The dispatcher checks NEON alone (HWCAP_NEON on armv7, nothing on aarch64), so no NEON
@@ -92,12 +88,10 @@ a32_beyond_neon='^(vfm[as]|vfnm[as]|vrint[anpmxzr]|vmaxnm|vminnm|vsel(eq|ge|gt|v
 # tests, which check that FASTCORNER_KERNEL=avx2 falls back on ARM, still run.
 x86_cases='/(sse2|avx2|avx512|avx512_vbmi2|xsimd_sse2|xsimd_avx2|xsimd_avx512|hwy_sse4|hwy_avx2|hwy_avx3)([^_a-z0-9]|$)'
 # The NEON kernels' random images at 500 per pattern are left out too: random_images runs
-# them at more right after.
+# all three at the full count right after.
 left_out="$x86_cases|MatchesReferenceOnRandomImages/(neon|xsimd_neon|hwy_neon)([^_a-z0-9]|\$)"
 CROSS_CTEST_ARGS="-E $left_out" scripts/cross-test.sh aarch64 build-cross-aarch64
-for kernel in neon xsimd_neon hwy_neon; do
-  random_images qemu-aarch64 aarch64-linux-gnu build-cross-aarch64 "$kernel"
-done
+random_images qemu-aarch64 aarch64-linux-gnu build-cross-aarch64 neon xsimd-neon,hwy-neon
 neon_only aarch64-linux-gnu-objdump build-cross-aarch64 "$a64_beyond_neon"
 echo "== 40-cross: aarch64 done ($(( $(date +%s) - start )) s)"
 # armv7: the whole suite too, but for the x86 kernels' cases and most of those of reference
@@ -107,10 +101,7 @@ echo "== 40-cross: aarch64 done ($(( $(date +%s) - start )) s)"
 # random images.
 plain_cases='^(Kernels/(OpenCvGolden|OutputTest|NmsTest|SegmentTest|ScoreTest|ValidationTest)|AllKernels/(KernelEquivalence|Threads))\.[A-Za-z]+/(reference|tree)([^_a-z0-9]|$)'
 CROSS_CTEST_ARGS="-E $left_out|$plain_cases" scripts/cross-test.sh armv7 build-cross-armv7
-random_images qemu-arm arm-linux-gnueabihf build-cross-armv7 neon
-for kernel in xsimd_neon hwy_neon; do
-  random_images qemu-arm arm-linux-gnueabihf build-cross-armv7 "$kernel" 0.25
-done
+random_images qemu-arm arm-linux-gnueabihf build-cross-armv7 neon xsimd-neon,hwy-neon
 neon_only arm-linux-gnueabihf-objdump build-cross-armv7 "$a32_beyond_neon"
 echo "== 40-cross: armv7 done ($(( $(date +%s) - start )) s)"
 # On the CPU without NEON the kernels that must run are scalar, tree and reference; the NEON
