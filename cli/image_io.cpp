@@ -69,8 +69,7 @@ bool decodable_start(const std::uint8_t* bytes, std::size_t size);
 
 // The file's bytes; or, when its first 16 bytes are not the start of a format this reader
 // decodes, only those, from which decode_gray() then says what the file is not. So neither
-// /dev/zero nor gigabytes of something else are read whole before the format is known (both
-// were, up to the 8 GiB limit: found by a review session).
+// /dev/zero nor gigabytes of something else are read whole before the format is known.
 bool read_image_file(const std::string& path, FileBytes& file, std::string& error) {
   struct stat info;
   if (::stat(path.c_str(), &info) != 0) {
@@ -222,8 +221,8 @@ struct HeaderReader {
 };
 
 // Binary PGM (channels 1) or PPM (channels 3, converted with gray_from_rgb). PPM has its own
-// parser too since the sixteenth session: stb_image 2.27 overflowed a signed int on a long
-// width (tests/fuzz/fuzz_decode.cpp found it).
+// parser too: stb_image 2.27 overflowed a signed int on a long width (tests/fuzz/fuzz_decode.cpp
+// found it).
 bool parse_pnm(const std::uint8_t* bytes, std::size_t size, int channels, GrayImage& out,
                std::string& error) {
   const char* kind = channels == 1 ? "PGM" : "PPM";

@@ -56,8 +56,7 @@ constexpr StrictNms kSuppress128{&keep_strict_steps_baseline, &mark_nonzero_step
 // (BandJob::nonzero_steps), which spares the NMS a scan of the whole map; scalar, tree and
 // reference leave it to the scan. So does avx512-vbmi2, which no longer marks: in its expansion
 // loop of a few cycles per block the marks cost a fifth of the kernel, and the scan of a
-// strip still in cache less (scripts/detector-ab.sh: 0.906 with the scan, all 12 frames
-// faster; docs/kernels-x86.md, tenth session).
+// strip still in cache less (0.906 of the time with the scan; docs/kernels-x86.md).
 constexpr bool kMarksSteps = true, kScanMarks = false;
 #ifdef FASTCORNER_WITH_AVX2
 constexpr ClassifyBandFn kAvx2 = &avx2::classify_band;
@@ -156,14 +155,11 @@ constexpr ClassifyBandFn kTree = nullptr;
 #endif
 
 const KernelEntry kRegistry[] = {
-    // Priority on x86 as measured (docs/kernels-x86.md, docs/benchmarks.md): avx512-vbmi2
-    // first since the sixth session, when it came out faster than avx2 on all 12 frames of
-    // the benchmark (1.08x to 1.32x and 1.06x to 1.50x in two runs; 1.18x to 1.23x geomean
-    // in three: candidates packed 64 to a line and tested from registers). avx2 next: 512-bit
-    // byte min/max issue on one port of these cores against two for 256 bits, so avx512
-    // without compaction does the same work per cycle on blocks that pass the pre-tests more
-    // often (0.96x to 0.99x). That order is the Xeon's (sessions 1 to 9); on AMD CPUs
-    // best_usable() takes avx512 first (the Zen 5 of the later sessions).
+    // Priority on x86 as measured on a Sapphire Rapids Xeon (docs/kernels-x86.md): avx512-vbmi2
+    // first, faster than avx2 on every frame of the benchmark (1.18x to 1.23x geomean: its
+    // candidates packed 64 to a line). avx2 next: there 512-bit byte min/max issue on one
+    // port against two for 256 bits, so avx512 without compaction was no faster (0.96x to
+    // 0.99x). On AMD CPUs best_usable() takes avx512 first.
     {"avx512-vbmi2", "x86 AVX-512 VBMI2, 64 pixels per step, candidate lanes compacted",
      kAvx512Vbmi2, has_avx512vbmi2, true, kSuppress512, kScanMarks},
     {"avx2", "x86 AVX2, 32 pixels per step", kAvx2, has_avx2, true, {}, kMarksSteps},
@@ -212,7 +208,7 @@ const KernelEntry* best_usable(const CpuFeatures& f, const char*& basis) {
   // On AMD CPUs with AVX-512 avx512 comes first: on the Zen 5 this project measures, 512-bit
   // byte min/max issue on four ports and a byte compress or expand takes about five cycles,
   // and avx512 measured 1.15 of avx2's speed against avx512-vbmi2's 1.01 (9_16; ahead on 7_12
-  // and 5_8 too; docs/kernels-x86.md, twelfth session). The table's order is the Xeon's.
+  // and 5_8 too; docs/kernels-x86.md). The table's order is the Xeon's.
   if (f.amd) {
     const KernelEntry* k = find_kernel("avx512");
     if (k != nullptr && k->auto_eligible && usable_on(*k, f)) {

@@ -39,11 +39,9 @@ struct Avx512Ops {
   // compare into a mask each, the last step of stages 1 and 2.
   static __mmask64 bright_beyond(V bright_key, V p, V tv) { return _mm512_cmpgt_epu8_mask(bright_key, adds(p, tv)); }
   static __mmask64 dark_beyond(V dark_key, V p, V tv) { return _mm512_cmplt_epu8_mask(dark_key, subs(p, tv)); }
-  // Stage 1's last step straight into masks. (Until the twelfth session 9_16 went through two
-  // compares per polarity, the second masked by the first, to leave the one 512-bit min/max
-  // port of the Xeon; on the Zen 5 min/max issue on four ports and compares into masks on
-  // two, and the two compares fewer took avx512 0.967 and avx512-vbmi2 0.974 of the kernel's
-  // time.) The lanes of either polarity:
+  // Stage 1's last step straight into masks, one compare per polarity (two per polarity,
+  // the second masked by the first, suited the Xeon's one 512-bit min/max port, and were
+  // 3% slower on the Zen 5). The lanes of either polarity:
   static std::uint64_t lanes_beyond(V bright_key, V dark_key, V p, V tv) {
     return bright_beyond(bright_key, p, tv) | dark_beyond(dark_key, p, tv);
   }

@@ -50,9 +50,7 @@ inline __attribute__((always_inline)) void run_block_lists(const Window& w, int 
     const bool final_chunk = last - chunk <= kChunkBlocks * lanes;
     const int chunk_end = final_chunk ? last : chunk + kChunkBlocks * lanes;
     int candidates = 0;
-    // unrolled eight times as in the hand-written x86 kernels: whole detector xsimd-avx2 and
-    // hwy-avx2 0.96 (1920x1080 0.91 to 0.96), the 128-bit ones 0.96 and 0.97, the 512-bit
-    // ones 0.99 (twenty-second session)
+    // unrolled eight times as in the hand-written x86 kernels (1 to 9% faster)
 #pragma GCC unroll 8
     for (int x = chunk; x < chunk_end; x += lanes) {
       __builtin_prefetch(w.ahead + x);

@@ -169,7 +169,7 @@ Status run_rows(Workspace& ws, const KernelEntry& kernel, const ImageView& image
   // the loops over a batch (the rule, the steps with survivors) exit once per batch, where
   // loops per row and per step mispredicted their exits on every other row and step. That
   // cost little while the same frame ran again and again, and 10 to 30% of the frame after
-  // other work (a cv::FAST call, another frame): docs/kernels-x86.md, eleventh session.
+  // other work (a cv::FAST call, another frame): docs/kernels-x86.md.
   auto emit_marked_rows = [&](int y_from, int y_to) {
     StepBatch batch;
     Keypoint* const kps = ws.survivors.get();

@@ -141,8 +141,8 @@ Result detect_parallel(ParallelState& state, Workspace& caller_workspace,
 
   // If the system refuses some threads, run with those it gave (same output); if it gave
   // none, the calling thread's own path, which writes into the caller's output and needs no
-  // list of its own (a refused thread often means memory is short: a review session found
-  // such frames failing with out_of_memory where one thread succeeds).
+  // list of its own (a refused thread often means memory is short, and such frames would
+  // fail with out_of_memory where one thread succeeds).
   participants = std::min(participants, 1 + state.pool.ensure_helpers(participants - 1));
   if (participants < 2) {
     const int height = image.height > 0 ? image.height : 0;

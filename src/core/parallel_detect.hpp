@@ -24,8 +24,8 @@ namespace detail {
 // capacity per band), and band b's are band_results[b].written keypoints from band_begin[b]
 // of thread band_thread[b]'s list. After a frame every list is reserved to the most keypoints
 // a frame has stored, so that a frame no larger than one seen allocates nothing however
-// its keypoints fall among the bands and the threads (per-band lists grew whenever a band
-// held more than it ever had: twenty-fifth session).
+// its keypoints fall among the bands and the threads (per-band lists would grow whenever a
+// band held more than it ever had).
 struct ParallelState {
   ThreadPool pool;
   std::vector<Workspace> helper_workspaces;        // participant p >= 1 uses [p - 1]

@@ -67,10 +67,8 @@ void sad_of_16(const std::uint8_t* at, const std::uint8_t* strength, const std::
 }  // namespace
 
 // Most of a row is not a corner, so its strengths are read 16 at a time and a stretch
-// without one costs a test and a store of zeros. Until the seventeenth session this was a
-// loop over every pixel with a branch on its strength and two per ring pixel, which on graf3
-// (800x640, 15,700 corners before NMS) made a frame with SAD scores 7 times as slow as one
-// with threshold scores.
+// without one costs a test and a store of zeros (a branch per pixel and two per ring pixel
+// made a frame with SAD scores 7 times as slow as one with threshold scores).
 void sad_scores_row(const BandJob& job, int y, const std::uint8_t* strength, int term_offset,
                     std::uint16_t* sad) {
   const std::uint8_t* row = job.image + y * job.stride;

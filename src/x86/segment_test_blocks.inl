@@ -57,7 +57,7 @@ __attribute__((always_inline)) inline V in_register(V v) {
 // the test that decides whether the list keeps it. The entry's store has the count for its
 // address, and the count waits for the previous block's test; issued before this block's
 // loads in program order (as GCC placed it in stage 1), it held them back. Tied to the test,
-// it goes after it (fourteenth session, docs/kernels-x86.md).
+// it goes after it.
 template <class T, class Test>
 __attribute__((always_inline)) inline T after_test(T x, const Test& test) {
   __asm__("" : "+r"(x) : "v"(test));
@@ -180,17 +180,11 @@ __attribute__((always_inline)) inline void cardinal_inputs(const RowWindow<N>& w
 // The same inputs for the grid blocks x = from, from + W, ... below `to`, each handed to
 // f(x, p, a, b, c, d). Where the centre row's vectors before and after a block are inside
 // the row (W <= x <= shifted_end), they roll from one block to the next: a block loads one
-// new centre vector, and tests nothing about where it is. The 256- and 512-bit kernels
-// unroll that loop (FASTCORNER_X86_INTERIOR_UNROLL): twice, the 512-bit ones' stage 1 alone
-// took 0.90 to 0.94 of the time (ninth session, docs/kernels-x86.md), and avx2's kernel
-// 0.988 once stage 1's count was two instructions (thirteenth session); four times instead
-// of twice, avx2 0.981 to 0.985, avx512 0.979 and 0.984, avx512-vbmi2 0.924 to 0.958
-// (fourteenth session); eight times instead of four, once avx2's loop rolled its straddle
-// (twenty-second session), avx2 0.90 to 0.97 at 1920x1080 and the 512-bit kernels 0.93 to
-// 0.99 (whole detector; own size within 1%). The loop is near the front end's and the
-// vector side's limits together, so fewer instructions around the test count. The 512-bit
-// kernels' loop takes three blocks a step (twenty-third session), so eight becomes six;
-// nine measured the same.
+// new centre vector, and tests nothing about where it is. The loop is unrolled
+// (FASTCORNER_X86_INTERIOR_UNROLL, eight in the wide kernels): it runs near the front end's
+// and the vector side's limits together, so the instructions around the test count; each
+// doubling from one to eight measured faster (docs/kernels-x86.md). The 512-bit kernels'
+// loop takes three blocks a step, so eight becomes six.
 #define FASTCORNER_X86_PRAGMA(x) _Pragma(#x)
 #define FASTCORNER_X86_UNROLL(n) FASTCORNER_X86_PRAGMA(GCC unroll n)
 #ifndef FASTCORNER_X86_INTERIOR_UNROLL
@@ -241,10 +235,9 @@ __attribute__((always_inline)) inline void for_each_cardinal_block(const RowWind
             O::template shifted<Circle<N>::dx[3 * q]>(v_before, v_at, v_after));
         };
         // Three blocks per step, the vectors rotating through three variables, so that the
-        // loop carries them with no register copy: one block per step (before = at, at =
-        // after) left two vmovdqa64 per block, as GCC does not rename across the copies it
-        // unrolls, and without them avx512's frame where nothing passes stage 1 took 0.91 of
-        // the time, its whole detector 0.96 to 0.98 at 1920x1080 (twenty-third session).
+        // loop carries them with no register copy: with one block per step (before = at,
+        // at = after) GCC left two vmovdqa64 per block, which cost 9% of a frame where
+        // nothing passes stage 1.
         FASTCORNER_X86_UNROLL(FASTCORNER_X86_INTERIOR_UNROLL / 3)
         for (; x + 2 * W < interior_end; x += 3 * W) {
           V third;
@@ -262,8 +255,7 @@ __attribute__((always_inline)) inline void for_each_cardinal_block(const RowWind
     }
   }
   if constexpr (!O::kShiftedRows) {
-    // SSE2, whose every block loads its inputs: unrolled eight times, sse2's whole detector
-    // 0.94 to 0.97 at 1920x1080 and 0.98 at own size (twenty-second session)
+    // SSE2, whose every block loads its inputs: unrolled too (eight times: 3 to 6% faster)
     FASTCORNER_X86_UNROLL(FASTCORNER_X86_INTERIOR_UNROLL)
     for (; x < to; x += W) one_block(x);
   } else {
@@ -301,9 +293,8 @@ __attribute__((always_inline)) inline typename O::V cardinal_keys(typename O::V 
   cardinal_key_pair<N, n>(a, b, c, d, bright_key, dark_key);
   if constexpr (O::kThresholdLast) {
     // key - p > t or p - key > t: three saturating operations instead of four, on the one
-    // pair of ports of the Zen 5 that has them (avx2 0.97 to 0.99 at 1920x1080, 1.00 to 1.01
-    // at own size, twenty-second session; sse2, which loads the pixels beside the centre
-    // instead of shifting them, 1.03 to 1.07)
+    // pair of ports of the Zen 5 that has them (avx2 only: sse2, which loads the pixels
+    // beside the centre instead of shifting them, was slower this way)
     return O::subs(O::max(O::subs(bright_key, p), O::subs(p, dark_key)), tv);
   } else {
     // An OR, not a max: only "non-zero" matters, and logic issues on more ports than max.
@@ -432,11 +423,8 @@ __attribute__((always_inline)) inline int block_grid(const RowWindow<N>& w, int 
 // block at x_begin when the grid starts later, and the last block shifted back to end
 // exactly at x_end (it recomputes a few pixels and never reads outside the view; where it
 // overlaps another block it writes identical values, a pixel's polarity being its own).
-// Stages 2 and 3 on the blocks listed. (Until the eleventh session the wider kernels ran
-// stages 2 and 3 on two pieces of half a vector each, from two places of the row, for the
-// blocks that pass stage 1 by a few lanes of one half; on the Zen 5, where 512-bit min/max
-// issue on four ports, whole blocks took 0.92 of the time, and in AVX2 the pieces had cost
-// a vinserti128 and a load more per ring vector, 13% slower.)
+// Stages 2 and 3 on the blocks listed. (Half-vector pieces from two places of a row, for
+// blocks that pass by a few lanes of one half, were slower: docs/kernels-x86.md.)
 //
 // Stage 1 zeroes each block of the output as it tests it (in the same loop, where the
 // store costs no ALU port; a separate pass was a memset call per row, 6% of the avx2
@@ -444,9 +432,8 @@ __attribute__((always_inline)) inline int block_grid(const RowWindow<N>& w, int 
 // (1.5% slower in the loop; classify_row zeroes the row first there): blocks no stage-3
 // list holds stay 0.
 // A chunk is 64 blocks (a 1920-pixel row of AVX2 blocks in one chunk; as fast as 128, and
-// half the stack: the lanes' polarities of stage 2 take W bytes per block). Rows that share
-// the lists, up to 64 or 128 blocks of whole rows per chunk, measured 0.98 to 1.04 of the
-// time (fourteenth session, docs/kernels-x86.md).
+// half the stack: the lanes' polarities of stage 2 take W bytes per block). Chunks shared by
+// several rows were no faster.
 enum { kChunkBlocks = 64 };
 constexpr bool kZeroInStage1 = O::kLanes >= 32;
 
@@ -476,14 +463,11 @@ __attribute__((always_inline)) inline void run_stage_lists(const RowWindow<N>& w
     const int chunk_end = final_chunk ? last : chunk + kChunkBlocks * W;
     // Stage 1 lists the blocks that hold a candidate, in a 64-bit count that indexes the
     // list without a sign extension. Without mask registers the count is
-    // O::count_nonzero, two instructions in AVX2 (sse2 0.966 of the kernel's time, avx2
-    // 0.97 to 0.99, thirteenth session; the same in stage 2 was slower, avx2 1.04), and the
-    // entry's store is tied to the test (after_test: avx2 0.97 to 0.99, sse2 0.89 to 0.96,
-    // fourteenth session; in the kernels with masks, 1.00). Through the count rather than the
-    // entry, GCC needs no copy of x: avx2 0.98 to 1.00, sse2 0.99 to 1.00.
+    // O::count_nonzero (two instructions in AVX2), and the entry's store is tied to the test
+    // through the count (after_test), so that GCC needs no copy of x.
     long listed = 0;
-    // one zero register for the stores and the count (a constant, GCC made it again with a
-    // vpxor at each use: avx2 0.994 of the time, avx512 0.99, fourteenth session)
+    // one zero register for the stores and the count (GCC made the constant again with a
+    // vpxor at each use)
     const V zero = in_register(O::zero());
     auto list_block = [&](int x, V p, V a, V b, V c, V d) __attribute__((always_inline)) {
       if constexpr (kZeroInStage1) O::store(out + x, zero);  // before stage 3 writes here
@@ -509,14 +493,10 @@ __attribute__((always_inline)) inline void run_stage_lists(const RowWindow<N>& w
     // Stage 2 lists the blocks with a candidate of either polarity, each with its lanes'
     // polarity (not_dark, stored where its entry is, before the count moves past it). Without
     // mask registers the entry is tied to the test as in stage 1: GCC otherwise issued its
-    // store first in the block or last, as the source's order happened to lead it, and
-    // first, avx2 took 1.13 of the time. In the kernels with masks the tie cost more than it
-    // saved: untied, avx512 0.973, 0.976, 0.940 (fourteenth session).
-    // With O::kPolarityAtCandidate the polarity goes where the candidate's own entry is (an
-    // address known before the test, where the count's waits for it) and the stage-2 entry is
-    // the candidate's index: avx2's whole detector 0.98 to 0.99 (1920x1080 0.93 to 0.99, own
-    // size 0.96 to 1.025), the 512-bit kernels and sse2 slower (twenty-fourth and fifteenth
-    // sessions, docs/kernels-x86.md).
+    // store first in the block, and avx2 took 1.13 of the time; with masks the tie cost more
+    // than it saved. With O::kPolarityAtCandidate (avx2 only: faster there, slower in the
+    // others) the polarity goes where the candidate's own entry is, an address known before
+    // the test, and the stage-2 entry is the candidate's index.
     int strong = 0;
     for (int i = 0; i < candidates; ++i) {
       const int x = candidate_at[i];
@@ -681,8 +661,7 @@ __attribute__((noinline)) void test_chunk(CompactChunk<N>& c, typename O::V tv) 
     }
     // The lines in registers at the end of each block: without this GCC kept three of them in
     // other registers on the path of a full line and copied six vectors per block back and
-    // forth (vmovdqa64, not free on this Zen 5): kernel alone 0.965, whole
-    // detector 0.97 to 0.985 at 1920x1080 (twenty-third session).
+    // forth (vmovdqa64, not free on the Zen 5).
 #pragma GCC unroll 17
     for (int k = 0; k <= N; ++k) line[k] = in_register(line[k]);
   }
