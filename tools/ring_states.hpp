@@ -11,17 +11,13 @@
 
 #include <cstdint>
 
+#include "src/core/ring_strength.hpp"  // arc_starts, as the plain C++ kernels use it
+
 namespace fctools {
 
 enum RingState : int { kSimilar = 0, kBrighter = 1, kDarker = 2 };
 
-// Bit k: ring pixels k .. k+arc-1 (circularly) are all set in `mask`.
-inline unsigned arc_starts(unsigned mask, int ring, int arc) {
-  const unsigned doubled = mask | (mask << ring);
-  unsigned run = doubled;
-  for (int i = 1; i < arc; ++i) run &= doubled >> i;
-  return run & ((1u << ring) - 1u);
-}
+using fastcorner::detail::arc_starts;
 inline bool has_arc(unsigned mask, int ring, int arc) { return arc_starts(mask, ring, arc) != 0; }
 
 // A (partial) configuration.

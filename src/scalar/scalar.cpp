@@ -6,36 +6,10 @@
 // Most pixels stop there. Survivors get ring bitmasks, an arc test by shifts and ANDs,
 // and the strength (max over arcs of the min difference) only over the arcs that pass.
 #include "../../dispatch/kernels.hpp"
+#include "../core/ring_strength.hpp"
 
 namespace fastcorner {
 namespace scalar {
-namespace {
-
-// Bits k of the result: ring pixels k .. k+arc-1 (circularly) are all set in `mask`.
-unsigned arc_starts(unsigned mask, int n_ring, int arc) {
-  const unsigned doubled = mask | (mask << n_ring);
-  unsigned run = doubled;
-  for (int i = 1; i < arc; ++i) run &= doubled >> i;
-  return run & ((1u << n_ring) - 1u);
-}
-
-// Max over the arcs starting at the set bits of `starts` of the min of diff[] along the arc.
-int best_arc_min(const int* diff, unsigned starts, int n_ring, int arc) {
-  int best = 0;
-  for (int k = 0; k < n_ring; ++k) {
-    if (!((starts >> k) & 1u)) continue;
-    int smallest = 255;
-    for (int j = 0; j < arc; ++j) {
-      int idx = k + j;
-      if (idx >= n_ring) idx -= n_ring;
-      if (diff[idx] < smallest) smallest = diff[idx];
-    }
-    if (smallest > best) best = smallest;
-  }
-  return best;
-}
-
-}  // namespace
 
 void classify_band(const detail::BandJob& job) {
   const int n = job.ring_size;
@@ -61,30 +35,7 @@ void classify_band(const detail::BandJob& job) {
       } else {
         maybe = ((bright4 & 5) && (bright4 & 10)) || ((dark4 & 5) && (dark4 & 10));
       }
-      if (!maybe) {
-        out[x] = 0;
-        continue;
-      }
-      unsigned bright = 0, dark = 0;
-      int up[detail::kMaxRing], down[detail::kMaxRing];
-      for (int k = 0; k < n; ++k) {
-        const int v = c[job.ring_offset[k]];
-        bright |= static_cast<unsigned>(v > hi) << k;
-        dark |= static_cast<unsigned>(v < lo) << k;
-        up[k] = v - p;
-        down[k] = p - v;
-      }
-      const unsigned bright_starts = arc_starts(bright, n, job.arc);
-      const unsigned dark_starts = arc_starts(dark, n, job.arc);
-      int m = 0;
-      // Arcs that pass at t are the only ones whose min exceeds t, so the strength (the
-      // max over all one-sided arcs) is the max over these.
-      if (bright_starts) m = best_arc_min(up, bright_starts, n, job.arc);
-      if (dark_starts) {
-        const int md = best_arc_min(down, dark_starts, n, job.arc);
-        if (md > m) m = md;
-      }
-      out[x] = static_cast<std::uint8_t>(m);
+      out[x] = maybe ? static_cast<std::uint8_t>(detail::ring_strength(c, job, hi, lo)) : 0;
     }
   }
 }

@@ -4,59 +4,12 @@
 // rejected after two or three reads. Only for corners does it read the whole ring, to
 // compute the strength (max over the passing arcs of the min difference).
 #include "../../dispatch/kernels.hpp"
+#include "../core/ring_strength.hpp"
 #include "tree_ring.hpp"
 
 namespace fastcorner {
 namespace tree {
 namespace {
-
-// Bit k: ring pixels k .. k+arc-1 (circularly) are all set in `mask`.
-unsigned passing_arcs(unsigned mask, int n_ring, int arc) {
-  const unsigned doubled = mask | (mask << n_ring);
-  unsigned run = doubled;
-  for (int i = 1; i < arc; ++i) run &= doubled >> i;
-  return run & ((1u << n_ring) - 1u);
-}
-
-// Max over the arcs starting at the set bits of `starts` of the min of diff[] along the arc.
-int best_arc_min(const int* diff, unsigned starts, int n_ring, int arc) {
-  int best = 0;
-  for (int k = 0; k < n_ring; ++k) {
-    if (!((starts >> k) & 1u)) continue;
-    int smallest = 255;
-    for (int j = 0; j < arc; ++j) {
-      int idx = k + j;
-      if (idx >= n_ring) idx -= n_ring;
-      if (diff[idx] < smallest) smallest = diff[idx];
-    }
-    if (smallest > best) best = smallest;
-  }
-  return best;
-}
-
-// Strength of a pixel the tree called a corner: every arc that passes at t has its min
-// above t, so the max over the passing arcs is the max over all one-sided arcs.
-int corner_strength(const std::uint8_t* c, const detail::BandJob& job, int hi, int lo) {
-  const int n = job.ring_size, p = c[0];
-  unsigned bright = 0, dark = 0;
-  int up[detail::kMaxRing], down[detail::kMaxRing];
-  for (int k = 0; k < n; ++k) {
-    const int v = c[job.ring_offset[k]];
-    bright |= static_cast<unsigned>(v > hi) << k;
-    dark |= static_cast<unsigned>(v < lo) << k;
-    up[k] = v - p;
-    down[k] = p - v;
-  }
-  int m = 0;
-  const unsigned bright_starts = passing_arcs(bright, n, job.arc);
-  const unsigned dark_starts = passing_arcs(dark, n, job.arc);
-  if (bright_starts) m = best_arc_min(up, bright_starts, n, job.arc);
-  if (dark_starts) {
-    const int md = best_arc_min(down, dark_starts, n, job.arc);
-    if (md > m) m = md;
-  }
-  return m;
-}
 
 template <int (*Tree)(const PixelRing&)>
 void classify_rows(const detail::BandJob& job) {
@@ -69,7 +22,7 @@ void classify_rows(const detail::BandJob& job) {
       const std::uint8_t* c = row + x;
       const int hi = c[0] + job.t_strict, lo = c[0] - job.t_strict;
       const PixelRing ring{c, offset, hi, lo};
-      out[x] = (Tree(ring) & 1) ? static_cast<std::uint8_t>(corner_strength(c, job, hi, lo)) : 0;
+      out[x] = (Tree(ring) & 1) ? static_cast<std::uint8_t>(detail::ring_strength(c, job, hi, lo)) : 0;
     }
   }
 }
