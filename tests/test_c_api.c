@@ -315,10 +315,22 @@ int main(void) {
   test_kernels(det);
   test_dispatch_info();
   test_threads(det);
-  /* A second detector lives alongside the first. */
+  /* A second detector lives alongside the first; a message outlives the detector that gave
+     it (static storage: under ASan a message in the detector's memory fails here). */
   other = fc_detector_create();
   CHECK(other != NULL);
-  fc_detector_destroy(other);
+  {
+    fc_image img = image();
+    fc_options o = fc_default_options();
+    fc_result r;
+    char copy[256];
+    o.threshold = 300;
+    CHECK(fc_detect(other, &img, &o, NULL, 0, &r) == FC_THRESHOLD_OUT_OF_RANGE);
+    strncpy(copy, r.message, sizeof copy - 1);
+    copy[sizeof copy - 1] = '\0';
+    fc_detector_destroy(other);
+    CHECK(r.message[0] != '\0' && strcmp(r.message, copy) == 0);
+  }
   fc_detector_destroy(det);
   if (failures == 0) printf("test_c_api: all checks passed\n");
   return failures == 0 ? 0 : 1;

@@ -97,7 +97,7 @@ typedef struct fc_result {
   size_t found;
   size_t written;
   const char* kernel;  /* static storage */
-  const char* message; /* valid until the next call on the same detector */
+  const char* message; /* why, when status != FC_OK (static storage) */
 } fc_result;
 
 typedef struct fc_detector fc_detector;

@@ -73,7 +73,7 @@ struct Result {
   std::size_t found = 0;    // keypoints found (may exceed what was written)
   std::size_t written = 0;  // keypoints written to the caller's buffer
   const char* kernel = "";  // name of the kernel that ran (static storage)
-  const char* message = ""; // why, when status != ok (static storage or the detector's)
+  const char* message = ""; // why, when status != ok (static storage)
   bool ok() const noexcept { return status == Status::ok; }
 };
 
