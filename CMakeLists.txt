@@ -40,6 +40,7 @@ set(FASTCORNER_CORE_SOURCES
   src/core/api_info.cpp
   src/core/c_api.cpp
   src/core/detector.cpp
+  src/core/band_driver.cpp
   src/core/growth.cpp
   src/core/narrow_band.cpp
   src/core/parallel_detect.cpp

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "../../dispatch/registry.hpp"
+#include "band_driver.hpp"
 #include "growth.hpp"
 #include "validate.hpp"
 

@@ -57,21 +57,6 @@ void set_min_pixels_per_thread(long long pixels) noexcept;
 // call), so that a test that asks for threads can check it got them.
 int take_last_frame_threads() noexcept;
 
-// Defined in detector.cpp: the keypoints of detect() whose row lies in [y_begin, y_end),
-// validated like detect(), appended to `list`: at most `cap` of them, the first in raster
-// order (Result::written says how many; Result::found counts them all). On an error `list`
-// holds whatever part was appended.
-Result detect_rows_appending(Workspace& ws, const ImageView& image, const Options& options,
-                             int y_begin, int y_end, std::vector<Keypoint>& list,
-                             std::size_t cap) noexcept;
-
-// Defined in detector.cpp: detect_rows() on the calling thread, into a caller's buffer or
-// vector (replaced); the one-thread paths, which a threaded frame given no helper takes.
-Result detect_into(Workspace& ws, const ImageView& image, const Options& options, int y_begin,
-                   int y_end, Keypoint* out, std::size_t capacity) noexcept;
-Result detect_rows_vector(Workspace& ws, const ImageView& image, const Options& options,
-                          int y_begin, int y_end, std::vector<Keypoint>& out) noexcept;
-
 // detect() over `participants` threads (from plan_participants, > 1). Writes either the
 // first `capacity` keypoints to `out` (out_vector == nullptr) or all of them to
 // *out_vector (replaced). On any error nothing is written.
