@@ -122,6 +122,58 @@ static void test_detect(fc_detector* det) {
   CHECK(fc_detect(det, &img, &o, out, CAP, NULL) == FC_OK);
 }
 
+/* Bands of rows: every partition of [0, H) into two or three bands, concatenated, gives
+ * fc_detect's keypoints; a range outside [0, H) is refused and writes nothing. */
+static void test_detect_rows(fc_detector* det) {
+  fc_image img = image();
+  fc_options o = fc_default_options();
+  fc_keypoint whole[CAP], bands[CAP], out[CAP];
+  fc_result r;
+  size_t n = 0;
+  int a, b;
+  draw_dots();
+  CHECK(fc_detect(det, &img, &o, whole, CAP, &r) == FC_OK && r.found == 4);
+  for (a = 0; a <= H; ++a) {
+    for (b = a; b <= H; ++b) {
+      const int cuts[4] = {0, a, b, H};
+      int band;
+      n = 0;
+      fill_sentinel(bands, CAP);
+      for (band = 0; band < 3; ++band) {
+        CHECK(fc_detect_rows(det, &img, &o, cuts[band], cuts[band + 1], bands + n, CAP - n, &r) == FC_OK);
+        n += r.written;
+      }
+      CHECK(n == 4 && memcmp(bands, whole, 4 * sizeof(fc_keypoint)) == 0);
+    }
+  }
+  /* one band's keypoints are those of its rows only: rows [5, 11) hold (5,10) and (17,10) */
+  CHECK(fc_detect_rows(det, &img, &o, 5, 11, out, CAP, &r) == FC_OK && r.written == 2);
+  CHECK(out[0].x == 5 && out[0].y == 10 && out[1].x == 17 && out[1].y == 10);
+  /* truncation and a NULL result as in fc_detect */
+  CHECK(fc_detect_rows(det, &img, &o, 0, H, out, 1, &r) == FC_TRUNCATED && r.found == 4 && r.written == 1);
+  CHECK(fc_detect_rows(det, &img, &o, 0, H, out, CAP, NULL) == FC_OK);
+  {
+    const int bad[][2] = {{-1, 4}, {4, 3}, {0, H + 1}};
+    int i;
+    for (i = 0; i < 3; ++i) {
+      fill_sentinel(out, CAP);
+      CHECK(fc_detect_rows(det, &img, &o, bad[i][0], bad[i][1], out, CAP, &r) == FC_INVALID_ARGUMENT);
+      CHECK(r.written == 0 && r.message[0] != '\0' && untouched(out, CAP));
+    }
+  }
+  CHECK(fc_detect_rows(NULL, &img, &o, 0, H, out, CAP, &r) == FC_INVALID_ARGUMENT);
+  CHECK(fc_detect_rows(det, &img, NULL, 0, H, out, CAP, &r) == FC_INVALID_ARGUMENT);
+}
+
+static void test_patterns(void) {
+  CHECK(fc_pattern_radius(FC_PATTERN_9_16) == 3 && fc_pattern_radius(FC_PATTERN_12_16) == 3);
+  CHECK(fc_pattern_radius(FC_PATTERN_7_12) == 2 && fc_pattern_radius(FC_PATTERN_5_8) == 1);
+  CHECK(strcmp(fc_pattern_name(FC_PATTERN_10_16), "10_16") == 0);
+  CHECK(strcmp(fc_pattern_name(FC_PATTERN_5_8), "5_8") == 0);
+  CHECK(fc_pattern_radius((fc_pattern)6) == 0 && fc_pattern_name((fc_pattern)6)[0] == '\0');
+  CHECK(fc_pattern_radius((fc_pattern)-1) == 0 && fc_pattern_name((fc_pattern)-1)[0] == '\0');
+}
+
 static void test_truncation(fc_detector* det) {
   fc_image img = image();
   fc_options o = fc_default_options();
@@ -311,6 +363,8 @@ int main(void) {
   test_defaults();
   test_detect(det);
   test_truncation(det);
+  test_detect_rows(det);
+  test_patterns();
   test_errors(det);
   test_kernels(det);
   test_dispatch_info();

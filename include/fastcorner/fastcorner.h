@@ -118,6 +118,22 @@ void fc_detector_destroy(fc_detector* detector);
 fc_status fc_detect(fc_detector* detector, const fc_image* image, const fc_options* options,
                     fc_keypoint* out, size_t capacity, fc_result* result);
 
+/* The band-level call, for callers with their own threads: the keypoints of fc_detect whose
+ * row y lies in [y_begin, y_end), exactly those fc_detect finds in those rows, written as
+ * fc_detect writes them. Concatenating the bands of a partition of [0, height) in order gives
+ * fc_detect's output (each band reads the rows around it that its NMS needs). A range
+ * outside 0 <= y_begin <= y_end <= height is FC_INVALID_ARGUMENT; options->threads is
+ * ignored (one thread per call). */
+fc_status fc_detect_rows(fc_detector* detector, const fc_image* image, const fc_options* options,
+                         int y_begin, int y_end, fc_keypoint* out, size_t capacity,
+                         fc_result* result);
+
+/* The radius of a pattern's circle (3, 2 or 1; 0 for a value that is no pattern): images
+ * with a side below 2 * radius + 1 have no tested pixel. And its name ("9_16", ...; "" for
+ * a value that is no pattern). */
+int fc_pattern_radius(fc_pattern pattern);
+const char* fc_pattern_name(fc_pattern pattern);
+
 const char* fc_status_string(fc_status status);
 
 /* Kernels in priority order (the rule that picks one: fastcorner.hpp, KernelInfo).

@@ -30,6 +30,37 @@ CppEnum enum_from_c(const CEnum& field) {
   return static_cast<CppEnum>(static_cast<int>(value));
 }
 
+// A detection call: the arguments checked and converted, `detect` run on them, the result
+// copied out (result may be NULL).
+template <class Detect>
+fc_status run_call(fc_detector* detector, const fc_image* image, const fc_options* options,
+                   fc_result* result, Detect detect) {
+  fastcorner::Result r;
+  if (detector == nullptr || image == nullptr || options == nullptr) {
+    r.status = fastcorner::Status::invalid_argument;
+    r.message = "detector, image and options must not be null";
+  } else {
+    const fastcorner::ImageView view{image->data, image->width, image->height, image->stride};
+    fastcorner::Options o;
+    o.pattern = enum_from_c<fc_pattern, fastcorner::Pattern>(options->pattern);
+    o.threshold = options->threshold;
+    o.comparison = enum_from_c<fc_comparison, fastcorner::Comparison>(options->comparison);
+    o.score = enum_from_c<fc_score, fastcorner::Score>(options->score);
+    o.nms = enum_from_c<fc_nms, fastcorner::Nms>(options->nms);
+    o.kernel = options->kernel;
+    o.threads = options->threads;
+    r = detect(detector->detector, view, o);
+  }
+  if (result != nullptr) {
+    result->status = static_cast<fc_status>(r.status);
+    result->found = r.found;
+    result->written = r.written;
+    result->kernel = r.kernel;
+    result->message = r.message;
+  }
+  return static_cast<fc_status>(r.status);
+}
+
 }  // namespace
 
 extern "C" {
@@ -65,31 +96,28 @@ void fc_detector_destroy(fc_detector* detector) { delete detector; }
 
 fc_status fc_detect(fc_detector* detector, const fc_image* image, const fc_options* options,
                     fc_keypoint* out, size_t capacity, fc_result* result) {
-  fastcorner::Result r;
-  if (detector == nullptr || image == nullptr || options == nullptr) {
-    r.status = fastcorner::Status::invalid_argument;
-    r.message = "detector, image and options must not be null";
-  } else {
-    const fastcorner::ImageView view{image->data, image->width, image->height, image->stride};
-    fastcorner::Options o;
-    o.pattern = enum_from_c<fc_pattern, fastcorner::Pattern>(options->pattern);
-    o.threshold = options->threshold;
-    o.comparison = enum_from_c<fc_comparison, fastcorner::Comparison>(options->comparison);
-    o.score = enum_from_c<fc_score, fastcorner::Score>(options->score);
-    o.nms = enum_from_c<fc_nms, fastcorner::Nms>(options->nms);
-    o.kernel = options->kernel;
-    o.threads = options->threads;
-    r = detector->detector.detect(view, o, reinterpret_cast<fastcorner::Keypoint*>(out),
-                                  capacity);
-  }
-  if (result != nullptr) {
-    result->status = static_cast<fc_status>(r.status);
-    result->found = r.found;
-    result->written = r.written;
-    result->kernel = r.kernel;
-    result->message = r.message;
-  }
-  return static_cast<fc_status>(r.status);
+  return run_call(detector, image, options, result,
+                  [&](fastcorner::Detector& d, const fastcorner::ImageView& view, const fastcorner::Options& o) {
+                    return d.detect(view, o, reinterpret_cast<fastcorner::Keypoint*>(out), capacity);
+                  });
+}
+
+fc_status fc_detect_rows(fc_detector* detector, const fc_image* image, const fc_options* options,
+                         int y_begin, int y_end, fc_keypoint* out, size_t capacity,
+                         fc_result* result) {
+  return run_call(detector, image, options, result,
+                  [&](fastcorner::Detector& d, const fastcorner::ImageView& view, const fastcorner::Options& o) {
+                    return d.detect_rows(view, o, y_begin, y_end,
+                                         reinterpret_cast<fastcorner::Keypoint*>(out), capacity);
+                  });
+}
+
+int fc_pattern_radius(fc_pattern pattern) {
+  return fastcorner::pattern_radius(enum_from_c<fc_pattern, fastcorner::Pattern>(pattern));
+}
+
+const char* fc_pattern_name(fc_pattern pattern) {
+  return fastcorner::pattern_name(enum_from_c<fc_pattern, fastcorner::Pattern>(pattern));
 }
 
 const char* fc_status_string(fc_status status) {
