@@ -206,6 +206,17 @@ TEST(KernelInfo, SupportedIsTheCpusAnswerCompiledInOrNot) {
   }
 }
 
+// An index past the list gives an empty entry, not a crash (the C API's answer is
+// FC_INVALID_ARGUMENT, tests/test_c_api.c).
+TEST(KernelInfo, AnIndexPastTheListIsEmpty) {
+  for (std::size_t past : {fastcorner::kernel_count(), fastcorner::kernel_count() + 1, ~std::size_t{0}}) {
+    const fastcorner::KernelInfo k = fastcorner::kernel_info(past);
+    EXPECT_STREQ(k.name, "");
+    EXPECT_STREQ(k.description, "");
+    EXPECT_FALSE(k.compiled || k.supported || k.active);
+  }
+}
+
 #if defined(__x86_64__) || defined(__i386__)
 // The AMD rule (avx512 first) rests on the CPUID vendor; the dispatch tests read the same
 // flag, so it is checked here against the compiler's own reading.

@@ -131,6 +131,7 @@ struct KernelInfo {
   bool active;              // what "auto" selects in this process
 };
 std::size_t kernel_count() noexcept;
+// index < kernel_count(); past it, a KernelInfo with empty strings and every flag false.
 KernelInfo kernel_info(std::size_t index) noexcept;
 
 // What "auto" means in this process: the kernel chosen, the rule that chose it, and, when
