@@ -17,7 +17,7 @@ target_compile_options(fastcorner_imageio PRIVATE -Wall -Wextra)
 target_compile_definitions(fastcorner_imageio PRIVATE _FILE_OFFSET_BITS=64)
 # stb_image 2.27 leaves a palette's unused entries uninitialised (a PNG's PLTE or a BMP's
 # colour table shorter than the indices the pixels use), so such a file decoded to stack
-# garbage that changed from run to run (a review session's report). Zeroed locals make those
+# garbage that changed from run to run. Zeroed locals make those
 # pixels black, as libpng, and so cv::imread, reads them. Clang 14 wants a second flag.
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-ftrivial-auto-var-init=zero FASTCORNER_AUTO_VAR_INIT_ZERO)

@@ -47,7 +47,8 @@ constexpr std::uint8_t gray_from_rgb(std::uint8_t r, std::uint8_t g, std::uint8_
 // BT.601), PNG, JPEG, BMP. Alpha is ignored; 16-bit PNG is reduced to 8 bits by stb_image.
 bool load_gray(const std::string& path, GrayImage& out, std::string& error) noexcept;
 
-// The same from bytes in memory. On failure (either function) `out` is left as it was.
+// The same from bytes in memory. On failure (either function) `out` is left as it was, so
+// while a file decodes into an image that holds one, both are in memory.
 bool decode_gray(const std::uint8_t* bytes, std::size_t size, GrayImage& out,
                  std::string& error) noexcept;
 

@@ -18,8 +18,8 @@ struct KernelEntry {
   bool (*supported)(const CpuFeatures&);  // can a CPU with these features run it
   bool auto_eligible;       // may "auto" pick it (the reference oracle may not)
   // The default NMS rule and marks for this kernel's frames when they must be of its own
-  // width: the 512-bit kernels bring theirs, the 128-bit and the plain C++ kernels take the
-  // SSE2 baseline's; nullptrs (the 256-bit kernels, NEON): the CPU's choice (strict_nms in
+  // width: the 512-bit kernels bring theirs, the x86 128-bit and the plain C++ kernels take
+  // the SSE2 baseline's; nullptrs (the 256-bit kernels, NEON): the CPU's choice (strict_nms in
   // dispatch/kernels.hpp, AVX2 where the CPU has it).
   StrictNms suppress{nullptr, nullptr};
   // Does the kernel mark the steps of its strength rows (BandJob::nonzero_steps)? If not,

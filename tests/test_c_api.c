@@ -122,8 +122,10 @@ static void test_detect(fc_detector* det) {
   CHECK(fc_detect(det, &img, &o, out, CAP, NULL) == FC_OK);
 }
 
-/* Bands of rows: every partition of [0, H) into two or three bands, concatenated, gives
- * fc_detect's keypoints; a range outside [0, H) is refused and writes nothing. */
+/* Bands of rows: every partition of [0, H) into three bands (some empty), concatenated, gives
+ * fc_detect's keypoints; a range outside [0, H) is refused and writes nothing. The dot at
+ * (12,4) gets a weaker neighbour below it, (12,5), which the NMS suppresses: a band that
+ * starts at row 5 must classify row 4 to know it. */
 static void test_detect_rows(fc_detector* det) {
   fc_image img = image();
   fc_options o = fc_default_options();
@@ -132,7 +134,11 @@ static void test_detect_rows(fc_detector* det) {
   size_t n = 0;
   int a, b;
   draw_dots();
+  pixels[5 * W + 12] = 10; /* a corner of strict score 189 beside one of 199 */
   CHECK(fc_detect(det, &img, &o, whole, CAP, &r) == FC_OK && r.found == 4);
+  o.nms = FC_NMS_NONE;
+  CHECK(fc_detect(det, &img, &o, out, CAP, &r) == FC_OK && r.found == 5); /* it is a corner */
+  o.nms = FC_NMS_STRICT;
   for (a = 0; a <= H; ++a) {
     for (b = a; b <= H; ++b) {
       const int cuts[4] = {0, a, b, H};
@@ -143,7 +149,7 @@ static void test_detect_rows(fc_detector* det) {
         CHECK(fc_detect_rows(det, &img, &o, cuts[band], cuts[band + 1], bands + n, CAP - n, &r) == FC_OK);
         n += r.written;
       }
-      CHECK(n == 4 && memcmp(bands, whole, 4 * sizeof(fc_keypoint)) == 0);
+      CHECK(n == 4 && memcmp(bands, whole, 4 * sizeof(fc_keypoint)) == 0 && untouched(bands + 4, CAP - 4));
     }
   }
   /* one band's keypoints are those of its rows only: rows [5, 11) hold (5,10) and (17,10) */
@@ -162,6 +168,7 @@ static void test_detect_rows(fc_detector* det) {
     }
   }
   CHECK(fc_detect_rows(NULL, &img, &o, 0, H, out, CAP, &r) == FC_INVALID_ARGUMENT);
+  CHECK(fc_detect_rows(det, NULL, &o, 0, H, out, CAP, &r) == FC_INVALID_ARGUMENT);
   CHECK(fc_detect_rows(det, &img, NULL, 0, H, out, CAP, &r) == FC_INVALID_ARGUMENT);
 }
 

@@ -452,6 +452,11 @@ TEST_F(ImageIo, FailureLeavesTheImageAsItWas) {
                                           image, error))
       << error;
   const std::uint8_t* const pixels = image.data();
+  // cut right after a whole IDAT chunk, so that the chunk checks pass and stb fails
+  const std::size_t idat = png.find("IDAT");
+  ASSERT_NE(idat, std::string::npos);
+  const std::size_t length = static_cast<unsigned char>(png[idat - 4]) << 24 | static_cast<unsigned char>(png[idat - 3]) << 16 |
+                             static_cast<unsigned char>(png[idat - 2]) << 8 | static_cast<unsigned char>(png[idat - 1]);
   const struct {
     const char* what;
     std::string bytes;
@@ -461,7 +466,8 @@ TEST_F(ImageIo, FailureLeavesTheImageAsItWas) {
       {"truncated PGM", "P5 4 4 255\nabc"},
       {"huge PGM", "P5 100000 100000 255\n"},
       {"16-bit PPM", "P6 1 1 65535\n012345"},
-      {"PNG cut by stb", png.substr(0, png.size() / 3)},
+      {"PNG cut inside a chunk", png.substr(0, png.size() / 3)},
+      {"PNG that stb fails", png.substr(0, idat + 4 + length + 4)},
       {"PNG too large", png_header_only(100000, 100000)},
   };
   for (const auto& f : failing) {

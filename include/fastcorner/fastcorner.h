@@ -65,7 +65,8 @@ typedef enum fc_status {
   FC_KERNEL_UNAVAILABLE,     /* the kernel is not compiled in or this CPU cannot run it */
   FC_OUT_OF_MEMORY,
   FC_INVALID_ARGUMENT,       /* a NULL detector, image or options, out NULL with capacity > 0,
-                                or out overlapping the image */
+                                out overlapping the image, or (fc_detect_rows) a row range
+                                outside 0 <= y_begin <= y_end <= height */
   FC_STATUS_INT_SIZED_ = 0x7fffffff
 } fc_status;
 
@@ -118,12 +119,13 @@ void fc_detector_destroy(fc_detector* detector);
 fc_status fc_detect(fc_detector* detector, const fc_image* image, const fc_options* options,
                     fc_keypoint* out, size_t capacity, fc_result* result);
 
-/* The band-level call, for callers with their own threads: the keypoints of fc_detect whose
- * row y lies in [y_begin, y_end), exactly those fc_detect finds in those rows, written as
- * fc_detect writes them. Concatenating the bands of a partition of [0, height) in order gives
+/* The band-level call, for callers with their own threads (one detector per thread): the
+ * keypoints of fc_detect whose row y lies in [y_begin, y_end), exactly those fc_detect finds
+ * in those rows. Concatenating the bands of a partition of [0, height) in order gives
  * fc_detect's output (each band reads the rows around it that its NMS needs). A range
- * outside 0 <= y_begin <= y_end <= height is FC_INVALID_ARGUMENT; options->threads is
- * ignored (one thread per call). */
+ * outside 0 <= y_begin <= y_end <= height is FC_INVALID_ARGUMENT. The call runs on the
+ * calling thread alone: options->threads must be >= 0 and is otherwise not used. Output,
+ * statuses, `result` (may be NULL) and the rules for `out` are those of fc_detect. */
 fc_status fc_detect_rows(fc_detector* detector, const fc_image* image, const fc_options* options,
                          int y_begin, int y_end, fc_keypoint* out, size_t capacity,
                          fc_result* result);

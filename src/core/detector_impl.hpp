@@ -13,7 +13,7 @@
 namespace fastcorner {
 namespace detail {
 
-// The strength map is a rolling buffer of kStripRows rows plus three (detector.cpp), each
+// The strength map is a rolling buffer of kStripRows rows plus three (band_driver.cpp), each
 // padded to a multiple of 64 pixels, of bytes and, with SAD scores, 16-bit scores: what a
 // frame's width must leave addressable (validate_image).
 constexpr int kStripRows = 16;

@@ -31,7 +31,7 @@ if(FASTCORNER_X86)
   # arguments, and xsimd 8.1's AVX-512BW select passes them batches: a Debug build failed
   # ("invalid cast ... to '__v64qi'"). That one file is optimised a little in every
   # configuration but the optimised ones CMake defines (Debug, None as debhelper passes it,
-  # a project's own such as Coverage: a review session found None failing).
+  # a project's own such as Coverage: None failed too).
   target_compile_options(fastcorner_kernel_xsimd_avx512 PRIVATE
     $<$<NOT:$<OR:$<CONFIG:Release>,$<CONFIG:RelWithDebInfo>,$<CONFIG:MinSizeRel>>>:-O1>)
 elseif(FASTCORNER_ARM)
