@@ -1,6 +1,7 @@
 # The contract tests that are not a plain GoogleTest binary per file (included from
 # tests/CMakeLists.txt after the test_*.cpp glob):
-#   - test_c_api: a C99 program compiled as C over fastcorner.h, and again with -fshort-enums;
+#   - test_c_api: a C program over fastcorner.h, compiled as C99, and again as C89 with
+#     -fshort-enums;
 #   - forcing.<name>: test_forcing run once per kernel name with FASTCORNER_KERNEL set, since
 #     the dispatcher reads it once per process;
 #   - make_golden: the tool that writes tests/golden/*.csv with OpenCV (only when found), and
@@ -14,11 +15,12 @@ target_compile_options(test_c_api PRIVATE -Wall -Wextra -pedantic)
 target_link_libraries(test_c_api PRIVATE fastcorner)
 add_test(NAME c_api COMMAND test_c_api)
 # The same program with the enums only as wide as their values need (-fshort-enums, the
-# default of some embedded toolchains): the structs must keep the library's layout.
+# default of some embedded toolchains): the structs must keep the library's layout. As C89
+# with -pedantic-errors, so that the header's promise of C89 is built too.
 add_executable(test_c_api_short_enums ${CMAKE_CURRENT_SOURCE_DIR}/test_c_api.c)
-set_target_properties(test_c_api_short_enums PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
+set_target_properties(test_c_api_short_enums PROPERTIES C_STANDARD 90 C_STANDARD_REQUIRED ON
   C_EXTENSIONS OFF LINKER_LANGUAGE CXX)
-target_compile_options(test_c_api_short_enums PRIVATE -Wall -Wextra -pedantic -fshort-enums)
+target_compile_options(test_c_api_short_enums PRIVATE -Wall -Wextra -pedantic-errors -fshort-enums)
 target_link_libraries(test_c_api_short_enums PRIVATE fastcorner)
 add_test(NAME c_api_short_enums COMMAND test_c_api_short_enums)
 # The C view of a FASTCORNER_KERNEL that is not honoured (fc_get_dispatch_info).

@@ -1,8 +1,9 @@
-/* The C API (include/fastcorner/fastcorner.h), compiled as C99 with -pedantic: default
- * options, create/destroy, detection with hand-checked output, truncation, every error
- * status with nothing written, the kernel list and per-call kernel forcing. A plain C
- * program (no GoogleTest): it prints each failed check and exits non-zero. Built twice, the
- * second time with -fshort-enums (tests/contract.cmake). */
+/* The C API (include/fastcorner/fastcorner.h): default options, create/destroy, detection
+ * with hand-checked output, bands of rows, truncation, every error status with nothing
+ * written, the kernel list and per-call kernel forcing. A plain C program (no GoogleTest):
+ * it prints each failed check and exits non-zero. Built twice (tests/contract.cmake): as
+ * C99 with -pedantic, and as C89 with -pedantic-errors and -fshort-enums, so it keeps to
+ * C89. */
 #include <limits.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -141,8 +142,8 @@ static void test_detect_rows(fc_detector* det) {
   o.nms = FC_NMS_STRICT;
   for (a = 0; a <= H; ++a) {
     for (b = a; b <= H; ++b) {
-      const int cuts[4] = {0, a, b, H};
-      int band;
+      int cuts[4], band;
+      cuts[0] = 0, cuts[1] = a, cuts[2] = b, cuts[3] = H;
       n = 0;
       fill_sentinel(bands, CAP);
       for (band = 0; band < 3; ++band) {
