@@ -70,6 +70,8 @@ struct O {
 };
 
 #include "../x86/segment_test_blocks.inl"
+#include "../x86/stage_lists.inl"
+#include "../x86/band_entry.inl"
 
 }  // namespace
 

@@ -18,6 +18,8 @@ struct O : Avx512Ops {};
 
 #define FASTCORNER_X86_INTERIOR_UNROLL 8  // segment_test_blocks.inl, for_each_cardinal_block
 #include "../x86/segment_test_blocks.inl"
+#include "../x86/stage_lists.inl"
+#include "../x86/band_entry.inl"
 
 }  // namespace
 

@@ -1,7 +1,7 @@
 // The AVX-512 VBMI2 kernel: 64 pixels per step with lane compaction, every pattern
-// (src/x86/segment_test_blocks.inl holds the algorithm, test_chunk and list_part the part
-// that needs VBMI2's byte compress and expand and VBMI's byte permute; avx512_ops.inl and
-// this file supply the operations).
+// (src/x86/segment_test_blocks.inl holds the algorithm, src/x86/compact_lanes.inl the row
+// driver that needs VBMI2's byte compress and expand and VBMI's byte permute; avx512_ops.inl
+// and this file supply the operations).
 #include <immintrin.h>
 
 #include <utility>  // std::integer_sequence: compile time only, no code
@@ -9,8 +9,6 @@
 #include "../../dispatch/kernels.hpp"
 #include "../common/arc_walk.hpp"
 #include "../core/narrow_band.hpp"
-
-#define FASTCORNER_X86_COMPACT_LANES 1
 
 namespace fastcorner {
 namespace avx512_vbmi2 {
@@ -61,6 +59,8 @@ struct O : Avx512Ops {
 
 #define FASTCORNER_X86_INTERIOR_UNROLL 8  // segment_test_blocks.inl, for_each_cardinal_block
 #include "../x86/segment_test_blocks.inl"
+#include "../x86/compact_lanes.inl"
+#include "../x86/band_entry.inl"
 
 }  // namespace
 
