@@ -11,6 +11,14 @@ namespace fastcorner {
 namespace tree {
 namespace {
 
+// The strength of a pixel the tree called a corner, out of the loop: inlined into each
+// pattern's loop it made the tree kernel 7% slower (10 to 15% at 1920x1080; the loop is
+// mostly the tree's branches, and corners are rare).
+__attribute__((noinline)) int corner_strength(const std::uint8_t* c, const detail::BandJob& job,
+                                              int hi, int lo) {
+  return detail::ring_strength(c, job, hi, lo);
+}
+
 template <int (*Tree)(const PixelRing&)>
 void classify_rows(const detail::BandJob& job) {
   std::ptrdiff_t offset[detail::kMaxRing];
@@ -22,7 +30,7 @@ void classify_rows(const detail::BandJob& job) {
       const std::uint8_t* c = row + x;
       const int hi = c[0] + job.t_strict, lo = c[0] - job.t_strict;
       const PixelRing ring{c, offset, hi, lo};
-      out[x] = (Tree(ring) & 1) ? static_cast<std::uint8_t>(detail::ring_strength(c, job, hi, lo)) : 0;
+      out[x] = (Tree(ring) & 1) ? static_cast<std::uint8_t>(corner_strength(c, job, hi, lo)) : 0;
     }
   }
 }
