@@ -25,16 +25,6 @@ bool parse_int(const std::string& text, long min, long max, int& out) {
   return true;
 }
 
-bool parse_pattern(const std::string& text, Pattern& out) {
-  for (int i = 0; i <= static_cast<int>(Pattern::p5_8); ++i) {
-    if (text == pattern_name(static_cast<Pattern>(i))) {
-      out = static_cast<Pattern>(i);
-      return true;
-    }
-  }
-  return false;
-}
-
 template <typename Enum>
 bool parse_choice(const std::string& text, const char* (*name)(Enum), int count, Enum& out) {
   for (int i = 0; i < count; ++i) {
@@ -125,7 +115,7 @@ bool parse_detect(int argc, char** argv, int first, DetectArguments& d, std::str
     }
     Options& o = d.options;
     if (flag == "--pattern") {
-      if (!parse_pattern(value, o.pattern))
+      if (!parse_choice<Pattern>(value, pattern_name, static_cast<int>(Pattern::p5_8) + 1, o.pattern))
         return bad_value(flag, value, "9_16, 10_16, 11_16, 12_16, 7_12 or 5_8", error);
     } else if (flag == "--threshold") {
       // Any integer in int range is passed on: the library judges the range.
