@@ -88,8 +88,11 @@ a32_beyond_neon='^(vfm[as]|vfnm[as]|vrint[anpmxzr]|vmaxnm|vminnm|vsel(eq|ge|gt|v
 # tests, which check that FASTCORNER_KERNEL=avx2 falls back on ARM, still run.
 x86_cases='/(sse2|avx2|avx512|avx512_vbmi2|xsimd_sse2|xsimd_avx2|xsimd_avx512|hwy_sse4|hwy_avx2|hwy_avx3)([^_a-z0-9]|$)'
 # The NEON kernels' random images at 500 per pattern are left out too: random_images runs
-# all three at the full count right after.
-left_out="$x86_cases|MatchesReferenceOnRandomImages/(neon|xsimd_neon|hwy_neon)([^_a-z0-9]|\$)"
+# all three at the full count right after. So is the learned tree's exhaustive check of its
+# 43 million 16-pixel configurations (tree_decide, plain C++ that only the tests call; the
+# native and sanitizer runs have it): under qemu it took 24 and 36 s, the last test of
+# each suite, with the other CPU idle.
+left_out="$x86_cases|MatchesReferenceOnRandomImages/(neon|xsimd_neon|hwy_neon)([^_a-z0-9]|\$)|^LearnedTree\.Exact16PointTreesOnAll3To16Configurations\$"
 CROSS_CTEST_ARGS="-E $left_out" scripts/cross-test.sh aarch64 build-cross-aarch64
 random_images qemu-aarch64 aarch64-linux-gnu build-cross-aarch64 neon xsimd-neon,hwy-neon
 neon_only aarch64-linux-gnu-objdump build-cross-aarch64 "$a64_beyond_neon"
