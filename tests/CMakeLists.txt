@@ -32,11 +32,18 @@ target_include_directories(fastcorner_test_support PUBLIC ${CMAKE_CURRENT_SOURCE
 target_link_libraries(fastcorner_test_support PUBLIC fastcorner ${FASTCORNER_GTEST_LIBS})
 
 # fastcorner_add_test(<name> <sources>...): one test binary, its cases discovered by ctest.
+# test_tree holds the learned tree's exhaustive check, the longest case under the sanitizers
+# (20 s): a high COST makes a parallel ctest start it first instead of ending the run with
+# the other CPUs idle.
 function(fastcorner_add_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE fastcorner_test_support)
   target_compile_definitions(${name} PRIVATE FASTCORNER_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
+  set(cost "")
+  if(name STREQUAL "test_tree")
+    set(cost PROPERTIES COST 1000)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 ${cost})
 endfunction()
 
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
