@@ -111,6 +111,16 @@ std::string png_header_only(std::uint32_t width, std::uint32_t height) {
   return kPngSignature + ihdr(width, height, 8, 0);
 }
 
+// The PNG cut right after its first whole IDAT chunk (length, type, data, CRC): its chunks
+// check out, and stb finds the data short. "" if it has no IDAT.
+std::string png_cut_after_first_idat(const std::string& png) {
+  const std::size_t idat = png.find("IDAT");
+  if (idat == std::string::npos || idat < 4) return "";
+  const std::size_t length = static_cast<unsigned char>(png[idat - 4]) << 24 | static_cast<unsigned char>(png[idat - 3]) << 16 |
+                             static_cast<unsigned char>(png[idat - 2]) << 8 | static_cast<unsigned char>(png[idat - 1]);
+  return png.substr(0, idat + 4 + length + 4);
+}
+
 // A whole PNG: `chunks` between IHDR and IDAT, and `filtered` (each row's filter byte and
 // samples) in one stored deflate block.
 std::string png_file(std::uint32_t width, std::uint32_t height, char depth, char colour,
@@ -293,13 +303,11 @@ TEST_F(ImageIo, TruncatedAndCorruptPng) {
   expect_error(write("junk.png", junk), "truncated or corrupt PNG");
   // Cut right after a whole IDAT chunk: stb reads zeros past the end and names a chunk type
   // of NUL bytes, an empty reason ("stb_image: )" was the message); the reason is text.
-  const std::size_t idat = png.find("IDAT");
-  ASSERT_NE(idat, std::string::npos);
-  const std::size_t length = static_cast<unsigned char>(png[idat - 4]) << 24 | static_cast<unsigned char>(png[idat - 3]) << 16 |
-                             static_cast<unsigned char>(png[idat - 2]) << 8 | static_cast<unsigned char>(png[idat - 1]);
+  const std::string cut = png_cut_after_first_idat(png);
+  ASSERT_FALSE(cut.empty());
   GrayImage image;
   std::string error;
-  EXPECT_FALSE(fastcorner::io::load_gray(write("cut2.png", png.substr(0, idat + 4 + length + 4)), image, error));
+  EXPECT_FALSE(fastcorner::io::load_gray(write("cut2.png", cut), image, error));
   EXPECT_NE(error.find("truncated or corrupt PNG"), std::string::npos) << error;
   EXPECT_EQ(error.find("stb_image: )"), std::string::npos) << error;
   for (char c : error) EXPECT_TRUE(c >= ' ' && c <= '~') << static_cast<int>(c);
@@ -452,11 +460,8 @@ TEST_F(ImageIo, FailureLeavesTheImageAsItWas) {
                                           image, error))
       << error;
   const std::uint8_t* const pixels = image.data();
-  // cut right after a whole IDAT chunk, so that the chunk checks pass and stb fails
-  const std::size_t idat = png.find("IDAT");
-  ASSERT_NE(idat, std::string::npos);
-  const std::size_t length = static_cast<unsigned char>(png[idat - 4]) << 24 | static_cast<unsigned char>(png[idat - 3]) << 16 |
-                             static_cast<unsigned char>(png[idat - 2]) << 8 | static_cast<unsigned char>(png[idat - 1]);
+  const std::string cut_for_stb = png_cut_after_first_idat(png);  // the chunks pass, stb fails
+  ASSERT_FALSE(cut_for_stb.empty());
   const struct {
     const char* what;
     std::string bytes;
@@ -467,7 +472,7 @@ TEST_F(ImageIo, FailureLeavesTheImageAsItWas) {
       {"huge PGM", "P5 100000 100000 255\n"},
       {"16-bit PPM", "P6 1 1 65535\n012345"},
       {"PNG cut inside a chunk", png.substr(0, png.size() / 3)},
-      {"PNG that stb fails", png.substr(0, idat + 4 + length + 4)},
+      {"PNG that stb fails", cut_for_stb},
       {"PNG too large", png_header_only(100000, 100000)},
   };
   for (const auto& f : failing) {
