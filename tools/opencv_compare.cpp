@@ -22,10 +22,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <vector>
-
-#include <memory>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -85,7 +84,6 @@ int main(int argc, char** argv) {
   bool opencv_reader = true;
   std::vector<std::string> kernels, images;
   fastcorner::Pattern pattern = fastcorner::Pattern::p9_16;
-  const char* pattern_name = "9_16";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--reader" && i + 1 < argc) {
@@ -106,7 +104,6 @@ int main(int argc, char** argv) {
       } else {
         return usage();
       }
-      pattern_name = argv[i];
     } else if (a == "--help" || a == "-h") {
       usage();
       return 0;
@@ -143,7 +140,7 @@ int main(int argc, char** argv) {
   const int cases = 2 * static_cast<int>(sizeof thresholds / sizeof thresholds[0]);
   std::printf("OpenCV %s cv::FAST against fastcorner %s, pattern %s, images read by %s; "
               "%d cases per image and kernel (thresholds 1 to 254, with and without NMS)\n\n",
-              CV_VERSION, fastcorner::version(), pattern_name,
+              CV_VERSION, fastcorner::version(), fastcorner::pattern_name(pattern),
               opencv_reader ? "cv::imread(IMREAD_GRAYSCALE)" : "fastcorner's reader", cases);
   std::printf("| image | size | kernel | ran | identical cases | keypoints at t = 20, NMS |\n");
   std::printf("|---|---|---|---|---:|---:|\n");
