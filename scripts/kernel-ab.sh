@@ -6,8 +6,10 @@
 #
 #   scripts/kernel-ab.sh HEAD avx2 avx512        # uncommitted changes against the last commit
 #   FASTCORNER_AB_PATTERN=5_8 scripts/kernel-ab.sh HEAD~1 avx2
+#   scripts/kernel-ab.sh HEAD avx2:avx512        # this tree's avx512 against its avx2
 #
-# KERNEL: sse2, avx2 (default), avx512, avx512-vbmi2. REV's kernels are compiled from its
+# KERNEL: sse2, avx2 (default), avx512, avx512-vbmi2, or A:B, two of them from this tree (A
+# as "old", B as "new"; REV is then not used). REV's kernels are compiled from its
 # src/common, src/x86, src/sse2, src/avx2 and src/avx512 with the flags CMake gives those
 # directories (checked to give 1.00 when REV is the tree itself) and the entry renamed
 # classify_band_old, against this tree's src/core, so REV must have the same
@@ -18,8 +20,8 @@
 # their NMS marks where REV's kernel makes them.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-[ $# -ge 1 ] || { sed -n '2,18p' "$0"; exit 2; }
-case "$1" in -h|--help) sed -n '2,18p' "$0"; exit 0 ;; esac
+[ $# -ge 1 ] || { sed -n '2,20p' "$0"; exit 2; }
+case "$1" in -h|--help) sed -n '2,20p' "$0"; exit 0 ;; esac
 rev=$1
 # a revision before anything is built (a mistyped one built the whole library first)
 git rev-parse --verify --quiet "$rev^{commit}" >/dev/null ||

@@ -4,6 +4,11 @@
 // entry name classify_band_old and links it beside the current library.
 //
 //   kernel_ab KERNEL ITERATIONS IMAGE...     KERNEL: sse2, avx2, avx512, avx512-vbmi2
+//   kernel_ab A:B ITERATIONS IMAGE...        two kernels of this tree, A as "old", B as "new"
+//
+// The second form times one instruction set's kernel against another's (avx2:avx512: what
+// the 512-bit kernel gains in the kernel alone, without the NMS and output that the harness's
+// pairs include); their maps and marks must be identical too, as every kernel's are.
 //
 // The kernel alone (strength map of every row band, no NMS, no output): 9_16 at t = 20, or
 // 5_8 with FASTCORNER_AB_PATTERN=5_8. Each photograph at its own size and resampled to
@@ -61,12 +66,14 @@ enum class Comparison { same, maps_differ, marks_differ };
 // band), compared after every band. (The timed runs reuse one band's map, so a comparison
 // after them would see only the last band.) The marks count only when the old revision made
 // some on this frame: a revision from before them, or a kernel that does not mark
-// (avx512-vbmi2), leaves them clear.
+// (avx512-vbmi2), leaves them clear. Two kernels of this tree (A:B) are held to the same
+// marks only when both made some.
 Comparison compare_bands(Entry old_entry, Entry new_entry, fastcorner::detail::BandJob job,
-                         std::size_t map_size, std::size_t mark_words, int height) {
+                         std::size_t map_size, std::size_t mark_words, int height,
+                         bool two_kernels) {
   std::vector<std::uint8_t> old_map(map_size), new_map(map_size);
   std::vector<std::uint64_t> old_marks(mark_words), new_marks(mark_words);
-  bool old_marked = false, marks_same = true;
+  bool old_marked = false, new_marked = false, marks_same = true;
   for (int y = job.radius; y < height - job.radius; y += 16) {
     job.y_begin = y;
     job.y_end = std::min(y + 16, height - job.radius);
@@ -87,10 +94,23 @@ Comparison compare_bands(Entry old_entry, Entry new_entry, fastcorner::detail::B
       if (std::memcmp(a + x_begin, b + x_begin, static_cast<std::size_t>(x_end - x_begin)) != 0)
         return Comparison::maps_differ;
     }
-    for (std::size_t i = 0; i < mark_words; ++i) old_marked = old_marked || old_marks[i] != 0;
+    for (std::size_t i = 0; i < mark_words; ++i) {
+      old_marked = old_marked || old_marks[i] != 0;
+      new_marked = new_marked || new_marks[i] != 0;
+    }
     marks_same = marks_same && old_marks == new_marks;
   }
-  return old_marked && !marks_same ? Comparison::marks_differ : Comparison::same;
+  const bool held = old_marked && (new_marked || !two_kernels);
+  return held && !marks_same ? Comparison::marks_differ : Comparison::same;
+}
+
+// This tree's entry of a kernel by name, for the A:B form.
+Entry current_entry(const std::string& name) {
+  if (name == "sse2") return fastcorner::sse2::classify_band;
+  if (name == "avx2") return fastcorner::avx2::classify_band;
+  if (name == "avx512") return fastcorner::avx512::classify_band;
+  if (name == "avx512-vbmi2") return fastcorner::avx512_vbmi2::classify_band;
+  return nullptr;
 }
 
 double first_quartile(std::vector<double> v) {
@@ -108,6 +128,12 @@ int main(int argc, char** argv) {
   const std::string kernel = argv[1];
   const int iterations = std::max(4, std::atoi(argv[2]));
   Entry old_entry = nullptr, new_entry = nullptr;
+  const std::size_t colon = kernel.find(':');
+  if (colon != std::string::npos) {
+    old_entry = current_entry(kernel.substr(0, colon));
+    new_entry = current_entry(kernel.substr(colon + 1));
+    if (old_entry == nullptr || new_entry == nullptr) old_entry = new_entry = nullptr;
+  }
   if (kernel == "sse2") old_entry = fastcorner::sse2::classify_band_old, new_entry = fastcorner::sse2::classify_band;
   if (kernel == "avx2") old_entry = fastcorner::avx2::classify_band_old, new_entry = fastcorner::avx2::classify_band;
   if (kernel == "avx512") old_entry = fastcorner::avx512::classify_band_old, new_entry = fastcorner::avx512::classify_band;
@@ -152,7 +178,8 @@ int main(int argc, char** argv) {
       new_times.push_back(run_frame(new_entry, job, new_map, image.height));
       if (k % 2 != 0) old_times.push_back(run_frame(old_entry, job, old_map, image.height));
     }
-    const Comparison found = compare_bands(old_entry, new_entry, job, old_map.size(), marks.size(), image.height);
+    const Comparison found = compare_bands(old_entry, new_entry, job, old_map.size(), marks.size(), image.height,
+                                           colon != std::string::npos);
     mismatches += found != Comparison::same;
     const double old_s = first_quartile(old_times), new_s = first_quartile(new_times);
     log_sum += std::log(new_s / old_s);
