@@ -56,7 +56,7 @@ constexpr StrictNms kSuppress128{&keep_strict_steps_baseline, &mark_nonzero_step
 // (BandJob::nonzero_steps), which spares the NMS a scan of the whole map; scalar, tree and
 // reference leave it to the scan. So does avx512-vbmi2, which no longer marks: in its expansion
 // loop of a few cycles per block the marks cost a fifth of the kernel, and the scan of a
-// strip still in cache less (0.906 of the time with the scan; docs/kernels-x86.md).
+// strip still in cache less (0.906 of the time with the scan; docs/kernels-x86-log.md).
 constexpr bool kMarksSteps = true, kScanMarks = false;
 #ifdef FASTCORNER_WITH_AVX2
 constexpr ClassifyBandFn kAvx2 = &avx2::classify_band;

@@ -26,7 +26,7 @@
 #
 # And every wide kernel's entry (fastcorner::<isa>::classify_band, isa naming AVX2 or wider)
 # must hold a VZEROUPPER: a kernel that returns with dirty upper halves slows the baseline
-# SSE code after it (docs/kernels-x86.md, seventh session).
+# SSE code after it (docs/kernels-x86-log.md, seventh session).
 set -euo pipefail
 lib=${1:-build/libfastcorner.a}
 [ -f "$lib" ] || { echo "check-disasm: no library at $lib" >&2; exit 2; }

@@ -6,7 +6,7 @@
 # alternating iteration by iteration, every timed frame right after a cv::FAST call on it.
 # scripts/kernel-ab.sh times a kernel alone, which tells small kernel changes from a shared
 # machine's noise better, but cannot see what a kernel does to the code after it
-# (docs/kernels-x86.md, seventh session).
+# (docs/kernels-x86-log.md, seventh session).
 #
 #   scripts/detector-ab.sh HEAD avx512-vbmi2          # uncommitted changes against the last commit
 #   FASTCORNER_AB_PATTERN=5_8 scripts/detector-ab.sh HEAD~3 avx2

@@ -1,5 +1,5 @@
 // stage_rates: how often each of the x86 kernels' three tests lets a block through, per
-// frame, and what some other pre-tests would let through (the tables of docs/kernels-x86.md,
+// frame, and what some other pre-tests would let through (the tables of docs/kernels-x86-log.md,
 // sixteenth session). A model in plain ints of the tests of src/x86/segment_test_blocks.inl
 // for 9_16, on a grid of W-pixel blocks from x = 3 (the kernels' grid is aligned to the row's
 // address instead, which moves the figures by a few thousandths), not a timing.

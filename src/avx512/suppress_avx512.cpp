@@ -37,7 +37,7 @@ void keep_strict_steps(const std::uint8_t* const* at, int count, std::ptrdiff_t 
 
 // A word's bits gather in a register and go to memory once: an OR into memory per step
 // (words may alias row, as far as the compiler knows) chained each step to the one before
-// through store forwarding, about 5 cycles a step (docs/kernels-x86.md).
+// through store forwarding, about 5 cycles a step (docs/kernels-x86-log.md).
 void mark_nonzero_steps(const std::uint8_t* row, int count, std::uint64_t* words) {
   for (int w = 0; 64 * w < count; ++w) {
     const int steps = count - 64 * w < 64 ? count - 64 * w : 64;

@@ -184,7 +184,7 @@ __attribute__((always_inline)) inline void cardinal_inputs(const RowWindow<N>& w
 // new centre vector, and tests nothing about where it is. The loop is unrolled
 // (FASTCORNER_X86_INTERIOR_UNROLL, eight in the wide kernels): it runs near the front end's
 // and the vector side's limits together, so the instructions around the test count; each
-// doubling from one to eight measured faster (docs/kernels-x86.md). The 512-bit kernels'
+// doubling from one to eight measured faster (docs/kernels-x86-log.md). The 512-bit kernels'
 // loop takes three blocks a step, so eight becomes six.
 #define FASTCORNER_X86_PRAGMA(x) _Pragma(#x)
 #define FASTCORNER_X86_UNROLL(n) FASTCORNER_X86_PRAGMA(GCC unroll n)
