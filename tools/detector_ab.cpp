@@ -15,8 +15,8 @@
 // changes. Every timed frame comes right after a cv::FAST call on the same frame, as in the
 // harness's iterations where cv::FAST goes first (bench/comparison_cases.cpp: there the two
 // take turns, and the floor's read comes between iterations): a detector timed on the same frame again and again
-// finds the branch predictor trained on that frame, and in the eleventh session that hid 10
-// to 30% of the NMS's cost (docs/kernels-x86.md).
+// finds the branch predictor trained on that frame, and in the eleventh session that hid an
+// NMS cost of 10 to 30% of the frame (docs/kernels-x86-log.md, eleventh session).
 //
 // For each photograph at its own size and at 1920x1080 (bench/photographs.cpp): one line
 // "photo size old-ms new-ms new/old [KEYPOINTS DIFFER]", the times the medians and the ratio

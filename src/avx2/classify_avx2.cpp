@@ -78,7 +78,7 @@ struct O {
 // Leaves with the upper halves of the vector registers clean whatever the compiler did
 // inside, as every wide kernel does: GCC 12 once put no VZEROUPPER on the way out of
 // avx512-vbmi2, and the detector's baseline (SSE) code after it ran slower
-// (docs/kernels-x86.md). scripts/check-disasm.sh checks every wide
+// (docs/kernels-x86-log.md, seventh session). scripts/check-disasm.sh checks every wide
 // kernel's entry for it.
 void classify_band(const detail::BandJob& job) {
   classify_band_impl(job);
