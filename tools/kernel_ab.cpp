@@ -8,7 +8,8 @@
 //
 // The second form times one instruction set's kernel against another's (avx2:avx512: what
 // the 512-bit kernel gains in the kernel alone, without the NMS and output that the harness's
-// pairs include); their maps and marks must be identical too, as every kernel's are.
+// pairs include); their maps must be identical too, as every kernel's are, and so must their
+// marks where both kernels make them.
 //
 // The kernel alone (strength map of every row band, no NMS, no output): 9_16 at t = 20, or
 // 5_8 with FASTCORNER_AB_PATTERN=5_8. Each photograph at its own size and resampled to
