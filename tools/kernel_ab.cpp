@@ -105,12 +105,20 @@ Comparison compare_bands(Entry old_entry, Entry new_entry, fastcorner::detail::B
   return held && !marks_same ? Comparison::marks_differ : Comparison::same;
 }
 
-// This tree's entry of a kernel by name, for the A:B form.
-Entry current_entry(const std::string& name) {
-  if (name == "sse2") return fastcorner::sse2::classify_band;
-  if (name == "avx2") return fastcorner::avx2::classify_band;
-  if (name == "avx512") return fastcorner::avx512::classify_band;
-  if (name == "avx512-vbmi2") return fastcorner::avx512_vbmi2::classify_band;
+// The kernels by name: this tree's entry, and REV's (renamed classify_band_old by the script).
+struct Kernel {
+  const char* name;
+  Entry current, old;
+};
+const Kernel kKernels[] = {
+    {"sse2", fastcorner::sse2::classify_band, fastcorner::sse2::classify_band_old},
+    {"avx2", fastcorner::avx2::classify_band, fastcorner::avx2::classify_band_old},
+    {"avx512", fastcorner::avx512::classify_band, fastcorner::avx512::classify_band_old},
+    {"avx512-vbmi2", fastcorner::avx512_vbmi2::classify_band, fastcorner::avx512_vbmi2::classify_band_old},
+};
+const Kernel* find_kernel(const std::string& name) {
+  for (const Kernel& k : kKernels)
+    if (name == k.name) return &k;
   return nullptr;
 }
 
@@ -130,16 +138,12 @@ int main(int argc, char** argv) {
   const int iterations = std::max(4, std::atoi(argv[2]));
   Entry old_entry = nullptr, new_entry = nullptr;
   const std::size_t colon = kernel.find(':');
-  if (colon != std::string::npos) {
-    old_entry = current_entry(kernel.substr(0, colon));
-    new_entry = current_entry(kernel.substr(colon + 1));
-    if (old_entry == nullptr || new_entry == nullptr) old_entry = new_entry = nullptr;
+  if (colon != std::string::npos) {  // A:B, both from this tree
+    const Kernel *a = find_kernel(kernel.substr(0, colon)), *b = find_kernel(kernel.substr(colon + 1));
+    if (a != nullptr && b != nullptr) old_entry = a->current, new_entry = b->current;
+  } else if (const Kernel* k = find_kernel(kernel)) {  // REV's kernel against this tree's
+    old_entry = k->old, new_entry = k->current;
   }
-  if (kernel == "sse2") old_entry = fastcorner::sse2::classify_band_old, new_entry = fastcorner::sse2::classify_band;
-  if (kernel == "avx2") old_entry = fastcorner::avx2::classify_band_old, new_entry = fastcorner::avx2::classify_band;
-  if (kernel == "avx512") old_entry = fastcorner::avx512::classify_band_old, new_entry = fastcorner::avx512::classify_band;
-  if (kernel == "avx512-vbmi2")
-    old_entry = fastcorner::avx512_vbmi2::classify_band_old, new_entry = fastcorner::avx512_vbmi2::classify_band;
   if (old_entry == nullptr) {
     std::fprintf(stderr, "kernel_ab: unknown kernel '%s'\n", kernel.c_str());
     return 2;
